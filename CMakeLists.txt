@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(chatter VERSION 0.1.0 DESCRIPTION "Exact nonsmooth dynamics of the harmonically excited bouncing ball" LANGUAGES CXX)
+
+# Options default on only when chatter is the top-level project (CLI11's convention).
+set(chatter_top_level ${PROJECT_IS_TOP_LEVEL})
+option(CHATTER_BUILD_APPS "Build the chatter command-line program" ${chatter_top_level})
+option(CHATTER_BUILD_TESTS "Build the tests" ${chatter_top_level})
+option(CHATTER_BUILD_BENCH "Build the benchmarks" ${chatter_top_level})
+option(CHATTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS ON)  # gnu++20: __float128 for Boost.Multiprecision's float128
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(Boost 1.74 REQUIRED)
+find_package(MPFR REQUIRED)
+find_package(Quadmath REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(chatter_warnings INTERFACE)
+# -Wno-restrict: GCC 12 warns inside Boost.Multiprecision's string formatting, a known false positive.
+target_compile_options(chatter_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict
+                       $<$<BOOL:${CHATTER_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_library(chatter
+  src/instantiations.cpp
+  src/io/real_text.cpp)
+add_library(chatter::chatter ALIAS chatter)
+target_include_directories(chatter PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(chatter PUBLIC cxx_std_20)
+target_link_libraries(chatter PUBLIC Boost::headers MPFR::MPFR Quadmath::Quadmath PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
+
+if(CHATTER_BUILD_APPS)
+  add_subdirectory(apps/chatter)
+endif()
+if(CHATTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()
+if(CHATTER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Install and export, so that find_package(chatter) works for consumers.
+include(CMakePackageConfigHelpers)
+install(TARGETS chatter EXPORT chatterTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES cmake/FindMPFR.cmake cmake/FindQuadmath.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
+install(EXPORT chatterTargets NAMESPACE chatter:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
+configure_package_config_file(cmake/chatterConfig.cmake.in ${PROJECT_BINARY_DIR}/chatterConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/chatterConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/chatterConfig.cmake ${PROJECT_BINARY_DIR}/chatterConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)

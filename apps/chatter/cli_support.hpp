@@ -1,0 +1,66 @@
+#pragma once
+// What every subcommand shares: reading option values at the chosen precision
+// with errors that name the option, the value and the rule; choosing the real
+// type at run time; reading standard input whole.
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chatter/chatter.hpp"
+
+namespace chatter::cli {
+
+// The --precision values, in the order --help lists them.
+inline const std::vector<std::string> precision_names = {"double", "long-double", "quad", "mpfr50"};
+
+void add_precision_option(CLI::App& app, std::string& precision);
+
+// Calls f.template operator()<Real>() with the real type named by `name`.
+template <class F>
+decltype(auto) with_precision(std::string_view name, F&& f) {
+  if (name == "double") return f.template operator()<double>();
+  if (name == "long-double") return f.template operator()<long double>();
+  if (name == "quad") return f.template operator()<quad>();
+  if (name == "mpfr50") return f.template operator()<mpfr50>();
+  throw error("--precision '" + std::string(name) + "' is not one of double, long-double, quad, mpfr50");
+}
+
+// parse_real with the option's name in the message: "--kappa: 'x' is not ...".
+template <real_number Real>
+Real parse_option(std::string_view option, std::string_view text) {
+  try {
+    return parse_real<Real>(text);
+  } catch (const error& e) {
+    throw error(std::string(option) + ": " + e.what());
+  }
+}
+
+// (kappa, r) from their option texts, each checked against its rule.
+template <real_number Real>
+parameters<Real> parse_parameters(const std::string& kappa_text, const std::string& r_text) {
+  const Real kappa = parse_option<Real>("--kappa", kappa_text);
+  if (!parameters<Real>::valid_kappa(kappa)) {
+    throw error("--kappa '" + kappa_text + "': " + parameters<Real>::kappa_rule);
+  }
+  const Real r = parse_option<Real>("--r", r_text);
+  if (!parameters<Real>::valid_r(r)) throw error("--r '" + r_text + "': " + parameters<Real>::r_rule);
+  return parameters<Real>(kappa, r);
+}
+
+// A velocity: finite and >= 0.
+template <real_number Real>
+Real parse_velocity(std::string_view option, std::string_view text) {
+  const Real w = parse_option<Real>(option, text);
+  if (w < Real(0)) throw error(std::string(option) + " '" + std::string(text) + "': w must be >= 0");
+  return w;
+}
+
+// Standard input split into lines, '\r' removed.
+std::vector<std::string> read_lines(std::istream& in);
+
+// Trims spaces and tabs at both ends.
+std::string_view trim(std::string_view s);
+
+}  // namespace chatter::cli

@@ -1,0 +1,43 @@
+// chatter: the command line. Each subcommand has an options struct, a setup
+// function and a run function; exceptions become exit codes here alone:
+// 0 success, 2 bad input (one 'error:' line on standard error), 3 internal error.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "chatter/error.hpp"
+#include "map_command.hpp"
+#include "orbit_command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace chatter::cli;
+  CLI::App app{"chatter: exact nonsmooth dynamics of the harmonically excited bouncing ball"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every subcommand");
+
+  map_options map;
+  setup_map(*app.add_subcommand("map", "One step of the impact map P (or P^-1) for states read from stdin"), map);
+  orbit_options orbit;
+  setup_orbit(*app.add_subcommand("orbit", "The impact sequence from one state"), orbit);
+
+  try {
+    app.parse(argc, argv);
+    if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
+    if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout);
+    std::cout.flush();
+    return 0;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const chatter::error& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal: " << e.what() << '\n';
+    return 3;
+  }
+}

@@ -1,0 +1,62 @@
+#include "map_command.hpp"
+
+#include <fmt/format.h>
+
+#include <istream>
+#include <ostream>
+
+#include "cli_support.hpp"
+
+namespace chatter::cli {
+
+void setup_map(CLI::App& app, map_options& o) {
+  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
+  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  app.add_flag("--inverse", o.inverse, "Apply the backward map P^-1 instead of P");
+  add_precision_option(app, o.precision);
+  app.footer(
+      "Reads states 'tau,w' one per line from standard input (an optional first line 'tau,w' is a header; blank\n"
+      "lines are skipped) and writes 'tau,w,tau_next,w_next,event' (with --inverse: tau_prev,w_prev) with the\n"
+      "digits that round-trip the precision. Phases are absolute, not reduced mod 1. All input is checked before\n"
+      "anything is written.");
+}
+
+namespace {
+
+template <real_number Real>
+std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lines) {
+  std::vector<impact_state<Real>> states;
+  states.reserve(lines.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string_view line = trim(lines[i]);
+    if (line.empty()) continue;
+    if (states.empty() && line == "tau,w") continue;
+    const std::string where = "line " + std::to_string(i + 1);
+    const auto comma = line.find(',');
+    if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos) {
+      throw error(where + ": '" + std::string(line) + "' is not of the form tau,w");
+    }
+    const std::string_view tau_text = trim(line.substr(0, comma));
+    const std::string_view w_text = trim(line.substr(comma + 1));
+    states.push_back({parse_option<Real>(where + ": tau", tau_text), parse_velocity<Real>(where + ": w", w_text)});
+  }
+  return states;
+}
+
+}  // namespace
+
+void run_map(const map_options& o, std::istream& in, std::ostream& out) {
+  with_precision(o.precision, [&]<class Real>() {
+    const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
+    const std::vector<impact_state<Real>> states = parse_states<Real>(read_lines(in));
+    std::string text = o.inverse ? "tau,w,tau_prev,w_prev,event\n" : "tau,w,tau_next,w_next,event\n";
+    for (const impact_state<Real>& x : states) {
+      const step_result<Real> r = o.inverse ? map.backward(x) : map.forward(x);
+      text += fmt::format("{},{},{},{},{}\n", format_real(x.tau), format_real(x.w), format_real(r.state.tau),
+                          format_real(r.state.w), to_string(r.what));
+    }
+    out << text;
+  });
+}
+
+}  // namespace chatter::cli

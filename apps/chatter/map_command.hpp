@@ -1,0 +1,20 @@
+#pragma once
+// chatter map: one exact step of P (or P^-1) for each state read from standard input.
+#include <CLI/CLI.hpp>
+
+#include <iosfwd>
+#include <string>
+
+namespace chatter::cli {
+
+struct map_options {
+  std::string kappa;
+  std::string r;
+  bool inverse = false;
+  std::string precision = "double";
+};
+
+void setup_map(CLI::App& app, map_options& options);
+void run_map(const map_options& options, std::istream& in, std::ostream& out);
+
+}  // namespace chatter::cli

@@ -1,0 +1,25 @@
+#pragma once
+// chatter orbit: the impact sequence from one initial state.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace chatter::cli {
+
+struct orbit_options {
+  std::string kappa;
+  std::string r;
+  std::string tau = "0";
+  std::string w = "1";
+  std::int64_t impacts = 0;
+  bool inverse = false;
+  bool summary = false;
+  std::string precision = "double";
+};
+
+void setup_orbit(CLI::App& app, orbit_options& options);
+void run_orbit(const orbit_options& options, std::ostream& out);
+
+}  // namespace chatter::cli

@@ -1,0 +1,72 @@
+// Throughput of P and P^-1 on the brute-force workload: r = 0.8, kappa = 1.1
+// and 1.8, consecutive impacts from (tau, w) = (0, 1), in each precision.
+//
+// The pure map P meets the accumulation points of chattering: velocities then
+// fall like r^n. Here the orbit is iterated as a plain floating-point iteration
+// does it: once w is below the smallest normal number of the type it counts as
+// zero and the stick rule applies (design.md, "underflow"). Without that, double
+// would sit at a subnormal false fixed point for good.
+//
+// Run: build/bin/bench_impact_map   (Release build; see README for figures)
+#include <benchmark/benchmark.h>
+
+#include <limits>
+#include <vector>
+
+#include "chatter/chatter.hpp"
+
+namespace {
+
+using namespace chatter;
+
+constexpr double r = 0.8;
+
+template <real_number Real>
+impact_state<Real> plain_step(const impact_map<Real>& map, impact_state<Real> x) {
+  x = map.forward(x).state;
+  if (x.w < std::numeric_limits<Real>::min()) x.w = Real(0);
+  return x;
+}
+
+// The forward orbit from (0, 1): each impact depends on the previous one.
+template <real_number Real>
+void forward_orbit(benchmark::State& state) {
+  const Real kappa = Real(static_cast<double>(state.range(0)) / 1000);
+  const std::int64_t impacts = state.range(1);
+  const impact_map<Real> map{parameters<Real>(kappa, Real(r))};
+  for (auto _ : state) {
+    impact_state<Real> x{Real(0), Real(1)};
+    for (std::int64_t n = 0; n < impacts; ++n) x = plain_step(map, x);
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations() * impacts);
+}
+
+// P^-1 applied to every state of that forward orbit (which it maps back onto the orbit).
+template <real_number Real>
+void backward_of_orbit(benchmark::State& state) {
+  const Real kappa = Real(static_cast<double>(state.range(0)) / 1000);
+  const std::int64_t impacts = state.range(1);
+  const impact_map<Real> map{parameters<Real>(kappa, Real(r))};
+  std::vector<impact_state<Real>> orbit;
+  orbit.reserve(static_cast<std::size_t>(impacts));
+  impact_state<Real> x{Real(0), Real(1)};
+  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain_step(map, x));
+  for (auto _ : state) {
+    for (const impact_state<Real>& y : orbit) benchmark::DoNotOptimize(map.backward(y));
+  }
+  state.SetItemsProcessed(state.iterations() * impacts);
+}
+
+constexpr std::int64_t million = 1000000;
+
+BENCHMARK(forward_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
+BENCHMARK(backward_of_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
+BENCHMARK(forward_orbit<quad>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(backward_of_orbit<quad>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(forward_orbit<mpfr50>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(backward_of_orbit<mpfr50>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

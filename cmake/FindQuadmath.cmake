@@ -1,0 +1,11 @@
+# Finds GCC's libquadmath (binary128 arithmetic): defines Quadmath::Quadmath.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES quadmath)
+check_cxx_source_compiles("#include <quadmath.h>\nint main() { __float128 x = 2; return (int)sqrtq(x); }" QUADMATH_WORKS)
+unset(CMAKE_REQUIRED_LIBRARIES)
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(Quadmath REQUIRED_VARS QUADMATH_WORKS)
+if(Quadmath_FOUND AND NOT TARGET Quadmath::Quadmath)
+  add_library(Quadmath::Quadmath INTERFACE IMPORTED)
+  set_target_properties(Quadmath::Quadmath PROPERTIES INTERFACE_LINK_LIBRARIES quadmath)
+endif()

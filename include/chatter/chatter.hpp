@@ -1,0 +1,23 @@
+#pragma once
+// Everything of the library, with the precisions it is compiled for.
+#include "chatter/error.hpp"
+#include "chatter/impact_map.hpp"
+#include "chatter/io/real_text.hpp"
+#include "chatter/iterate.hpp"
+#include "chatter/model/departure.hpp"
+#include "chatter/model/flight.hpp"
+#include "chatter/model/parameters.hpp"
+#include "chatter/model/phase.hpp"
+#include "chatter/model/state.hpp"
+#include "chatter/real.hpp"
+#include "chatter/real_types.hpp"
+
+namespace chatter {
+
+// Compiled once in src/instantiations.cpp.
+extern template class impact_map<double>;
+extern template class impact_map<long double>;
+extern template class impact_map<quad>;
+extern template class impact_map<mpfr50>;
+
+}  // namespace chatter

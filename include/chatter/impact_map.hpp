@@ -1,0 +1,154 @@
+#pragma once
+// The forward impact map P and the backward impact map P^-1 of the paper
+// (eqs. 16, 17, 20, 21) with the stick rule, generic over the real type.
+//
+// The backward flight from (tau, w) is the forward flight from the reflected
+// phase 1/2 - tau with velocity w / r: c(1/2 - tau) = c(tau), so one landing
+// solver serves both directions. Phases are kept absolute; the reduced phase
+// tau - floor(tau) (exact) is used for everything periodic.
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include "chatter/error.hpp"
+#include "chatter/model/departure.hpp"
+#include "chatter/model/flight.hpp"
+#include "chatter/model/parameters.hpp"
+#include "chatter/model/phase.hpp"
+#include "chatter/model/state.hpp"
+#include "chatter/real.hpp"
+#include "chatter/roots/first_landing.hpp"
+#include "chatter/roots/tolerance.hpp"
+
+namespace chatter {
+
+// What happened in one step of the map.
+enum class event {
+  flight,    // a flight ending in an impact with w > 0 (forward) or from one (backward)
+  grazing,   // the flight ends tangentially: the new state has w = 0
+  stick,     // forward from w = 0 in S or A: rest until the next detachment, then fly
+  rest,      // no flight at all: the state is returned unchanged (forward: kappa <= 1,
+             // the ball never lifts off; backward: w = 0 in S or D, no unique past)
+  escape,    // the real type cannot resolve the phase of this state or of its flight
+             // (|tau| or the flight time beyond 2^(bits - 10) periods, as backward orbits
+             // reach by gaining 1/r in velocity per impact): the state is returned unchanged
+};
+
+constexpr std::string_view to_string(event e) {
+  switch (e) {
+    case event::flight: return "flight";
+    case event::grazing: return "grazing";
+    case event::stick: return "stick";
+    case event::rest: return "rest";
+    case event::escape: return "escape";
+  }
+  return "?";
+}
+
+template <real_number Real>
+struct step_result {
+  impact_state<Real> state;  // the next (forward) or previous (backward) impact state
+  event what;
+  Real flight_time;          // duration of the flight; 0 for rest. After a stick the
+                             // lift-off phase is state.tau - flight_time.
+  int evaluations;           // flight evaluations spent (one sincos each)
+};
+
+// Everything P and P^-1 precompute from (kappa, r).
+template <real_number Real>
+class impact_map {
+ public:
+  explicit impact_map(const parameters<Real>& p, tolerance<Real> tol = {})
+      : params_(p), phases_(p.kappa()), constants_(p.kappa()), tol_(tol), resolvable_(resolvable_span()) {}
+
+  const parameters<Real>& params() const { return params_; }
+  const phase_geometry<Real>& phases() const { return phases_; }
+  const tolerance<Real>& tol() const { return tol_; }
+
+  step_result<Real> forward(const impact_state<Real>& x) const;
+  step_result<Real> backward(const impact_state<Real>& x) const;
+
+  step_result<Real> step(const impact_state<Real>& x, direction d) const {
+    return d == direction::forward ? forward(x) : backward(x);
+  }
+
+ private:
+  static Real resolvable_span() {
+    using std::ldexp;
+    return ldexp(Real(1), precision_bits<Real>() - 10);
+  }
+
+  // Whether the phases of a flight from tau with velocity v stay resolved.
+  bool resolves(const Real& tau, const Real& v) const {
+    using std::abs;
+    return abs(tau) < resolvable_ && v + constants_.kappa_over_pi + constants_.sqrt_kappa_over_pi < resolvable_;
+  }
+
+  // A flight that starts at reduced phase phi (or at the snapped boundary `set`)
+  // and runs in the direction `d`; returns the landing.
+  landing<Real> fly(const Real& phi, phase_set set, const Real& v, direction d) const;
+
+  parameters<Real> params_;
+  phase_geometry<Real> phases_;
+  flight_constants<Real> constants_;
+  tolerance<Real> tol_;
+  Real resolvable_;  // phases and flight times below this keep 10 bits of phase
+};
+
+namespace detail {
+
+template <real_number Real>
+void check_state(const impact_state<Real>& x) {
+  if (!is_finite(x.tau)) throw error("tau must be finite");
+  if (!is_finite(x.w) || x.w < Real(0)) throw error("w must be finite and >= 0");
+}
+
+}  // namespace detail
+
+template <real_number Real>
+landing<Real> impact_map<Real>::fly(const Real& phi, phase_set set, const Real& v, direction d) const {
+  const departure<Real> start = depart(phases_, phi, set, d);
+  const flight<Real> f(constants_, v, start.sin_phase, start.cos_phase);
+  return first_landing(f, start.pieces, tol_);
+}
+
+template <real_number Real>
+step_result<Real> impact_map<Real>::forward(const impact_state<Real>& x) const {
+  using std::floor;
+  detail::check_state(x);
+  if (!resolves(x.tau, x.w)) return {x, event::escape, Real(0), 0};
+  const Real base = floor(x.tau);
+  const Real phi = x.tau - base;
+  phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
+  Real start = x.tau;
+  event what = event::flight;
+  if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::attachment)) {
+    if (!phases_.lifts_off) return {x, event::rest, Real(0), 0};
+    // Stick rule: rest until the next detachment instant, then fly from (tau_D, 0).
+    start = base + phases_.tau_d + (phi > phases_.tau_d ? Real(1) : Real(0));
+    set = phase_set::detachment;
+    what = event::stick;
+  }
+  const landing<Real> l = fly(phi, set, x.w, direction::forward);
+  if (l.grazing && what == event::flight) what = event::grazing;
+  const Real w_next = l.grazing ? Real(0) : Real(-params_.r() * l.velocity);
+  return {{start + l.s, w_next}, what, l.s, l.evaluations};
+}
+
+template <real_number Real>
+step_result<Real> impact_map<Real>::backward(const impact_state<Real>& x) const {
+  using std::floor;
+  detail::check_state(x);
+  const Real phi = x.tau - floor(x.tau);
+  const phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
+  if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::detachment)) {
+    return {x, event::rest, Real(0), 0};  // resting: the past is not unique
+  }
+  const Real v = x.w / params_.r();
+  if (!resolves(x.tau, v)) return {x, event::escape, Real(0), 0};
+  const landing<Real> l = fly(phi, set, v, direction::backward);
+  const Real w_prev = l.grazing ? Real(0) : Real(-l.velocity);
+  return {{x.tau - l.s, w_prev}, l.grazing ? event::grazing : event::flight, l.s, l.evaluations};
+}
+
+}  // namespace chatter

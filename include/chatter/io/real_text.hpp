@@ -1,0 +1,25 @@
+#pragma once
+// Decimal text <-> real numbers at the full precision of the type: quad and
+// MPFR values are parsed from the text itself, never through double.
+#include <string>
+#include <string_view>
+
+#include "chatter/real.hpp"
+
+namespace chatter {
+
+// A finite decimal number: [+-] digits [. digits] [e|E [+-] digits]. Throws
+// chatter::error naming the text and the rule for anything else (nan, inf,
+// hex, trailing characters, a value outside the type's range).
+template <real_number Real>
+Real parse_real(std::string_view text);
+
+// Shortest form that round-trips the type: 17 significant digits for double,
+// 21 for long double, 36 for quad, 52 for mpfr50 (printf's %g style).
+template <real_number Real>
+std::string format_real(const Real& x);
+
+// Whether text has the decimal syntax above.
+bool is_decimal_syntax(std::string_view text);
+
+}  // namespace chatter

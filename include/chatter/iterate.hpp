@@ -1,0 +1,72 @@
+#pragma once
+// Iterating a discrete map: P^k, P^-k and orbits handed impact by impact to an
+// observer. Analyses and I/O consume the dynamics only through this interface.
+#include <concepts>
+#include <cstdint>
+
+#include "chatter/impact_map.hpp"
+#include "chatter/model/state.hpp"
+
+namespace chatter {
+
+// A discrete map: impact state -> step result.
+template <class Map, class Real>
+concept discrete_map = requires(const Map& m, const impact_state<Real>& x) {
+  { m(x) } -> std::same_as<step_result<Real>>;
+};
+
+template <real_number Real>
+struct forward_map {
+  impact_map<Real> map;
+  step_result<Real> operator()(const impact_state<Real>& x) const { return map.forward(x); }
+};
+
+template <real_number Real>
+struct backward_map {
+  impact_map<Real> map;
+  step_result<Real> operator()(const impact_state<Real>& x) const { return map.backward(x); }
+};
+
+template <real_number Real>
+struct orbit_end {
+  impact_state<Real> state;  // the last state reached
+  std::int64_t steps;        // steps taken (fewer than asked if the orbit came to rest)
+  event last;                // event of the last step (rest or escape if it ended early)
+};
+
+// Iterates `steps` times, calling observer(n, result) after step n = 1, 2, ...
+// An observer returning bool can end the orbit early by returning false.
+// Rest and escape events return the state unchanged (a rest is a fixed point of
+// the map, an escape has no resolvable image), so the orbit ends there.
+template <real_number Real, class Map, class Observer>
+  requires discrete_map<Map, Real>
+orbit_end<Real> iterate(const Map& map, impact_state<Real> x, std::int64_t steps, Observer&& observer) {
+  event last = event::flight;
+  for (std::int64_t n = 1; n <= steps; ++n) {
+    const step_result<Real> r = map(x);
+    last = r.what;
+    if (r.what == event::rest || r.what == event::escape) return {x, n - 1, last};
+    x = r.state;
+    if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
+      if (!observer(n, r)) return {x, n, last};
+    } else {
+      observer(n, r);
+    }
+  }
+  return {x, steps, last};
+}
+
+template <real_number Real, class Map>
+  requires discrete_map<Map, Real>
+orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x, std::int64_t steps) {
+  return iterate(map, x, steps, [](std::int64_t, const step_result<Real>&) {});
+}
+
+// P^k(x) for k >= 0 and P^-k(x) for k < 0.
+template <real_number Real>
+impact_state<Real> power(const impact_map<Real>& map, const impact_state<Real>& x, std::int64_t k) {
+  if (k >= 0) return iterate(forward_map<Real>{map}, x, k).state;
+  return iterate(backward_map<Real>{map}, x, -k).state;
+}
+
+}  // namespace chatter

@@ -1,0 +1,208 @@
+#pragma once
+// The relative motion of the ball during one flight, in design.md's form.
+// After an impact at phase theta = 2 pi tau with relative velocity v, at s = tau' - tau:
+//   xi(s)  = v s - s^2 + K2 [ cos(theta) (sin y - y) - 2 sin(theta) sin^2(pi s) ],  y = 2 pi s,
+//   xi'(s) = v - 2 s - (kappa/pi) 2 sin(pi s) [ sin(theta) cos(pi s) + cos(theta) sin(pi s) ],
+//   xi''(s) = -2 c(tau + s),
+// with K2 = kappa / (2 pi^2). Everything is evaluated from one sincos of pi s, and
+// the trivial root s = 0 is divided out analytically: gap_rate = xi(s) / s keeps
+// full relative accuracy for s down to the bottom of the type's range (no
+// cancellation of sin y - y, no underflow of sin^2(pi s)).
+#include <cmath>
+#include <vector>
+
+#include "chatter/real.hpp"
+
+namespace chatter {
+
+// kappa and the constants derived from it that every flight evaluation uses.
+template <real_number Real>
+struct flight_constants {
+  explicit flight_constants(const Real& kappa_)
+      : kappa(kappa_),
+        pi(chatter::pi<Real>()),
+        two_pi(chatter::two_pi<Real>()),
+        kappa_over_pi(kappa_ / chatter::pi<Real>()),
+        kappa_over_two_pi_sq(kappa_ / (Real(2) * chatter::pi<Real>() * chatter::pi<Real>())),
+        sqrt_kappa_over_pi(sqrt_of(kappa_) / chatter::pi<Real>()),
+        four_pi_sq(4 * chatter::pi<Real>() * chatter::pi<Real>()),
+        taylor_step_limit(root6(epsilon<Real>()) / (4 * chatter::pi<Real>())) {}
+
+  Real kappa;
+  Real pi;
+  Real two_pi;
+  Real kappa_over_pi;
+  Real kappa_over_two_pi_sq;
+  Real sqrt_kappa_over_pi;
+  Real four_pi_sq;
+  Real taylor_step_limit;  // steps d with |2 pi d| < eps^(1/6) / 2
+
+ private:
+  static Real sqrt_of(const Real& x) {
+    using std::sqrt;
+    return sqrt(x);
+  }
+  static Real root6(const Real& x) {
+    using std::cbrt;
+    using std::sqrt;
+    return sqrt(cbrt(x));
+  }
+};
+
+// One evaluation of the flight at time s > 0 after the impact.
+template <real_number Real>
+struct flight_point {
+  Real s;
+  Real gap_rate;      // xi(s) / s
+  Real gap;           // xi(s)
+  Real velocity;      // xi'(s)
+  Real acceleration;  // xi''(s) = -2 c(tau + s)
+  Real jerk;          // xi'''(s) = -4 pi kappa cos 2 pi (tau + s)
+};
+
+// Coefficients (-1)^k / (2k+1)!, k = 1, 2, ..., of (sin y - y) / y as a series
+// in y^2, as many as reach the type's precision for |y| < 1/2 (7 for double).
+// Cached per precision, so a run-time MPFR precision gets its own table.
+template <real_number Real>
+const std::vector<Real>& sin_series_coefficients() {
+  thread_local int cached_bits = -1;
+  thread_local std::vector<Real> c;
+  if (cached_bits != precision_bits<Real>()) {
+    cached_bits = precision_bits<Real>();
+    c.clear();
+    Real term(1);
+    const Real quarter = Real(1) / 4;  // y^2 < 1/4
+    Real size(1);
+    for (int k = 1; size > epsilon<Real>() / 64; ++k) {
+      term /= -Real((2 * k) * (2 * k + 1));
+      c.push_back(term);
+      size *= quarter / Real((2 * k) * (2 * k + 1));
+    }
+  }
+  return c;
+}
+
+// (sin y - y) / y without cancellation: the series below |y| = 1/2, the direct
+// form (with sin y given) above, where at most 5 bits cancel and the result is
+// used only in absolute terms.
+template <real_number Real>
+Real sin_minus_identity_over_identity(const Real& y, const Real& sin_y) {
+  using std::abs;
+  if (abs(y) >= Real(1) / 2) {
+    return (sin_y - y) / y;
+  }
+  const std::vector<Real>& c = sin_series_coefficients<Real>();
+  const Real y2 = y * y;
+  Real sum = c.back();
+  for (std::size_t k = c.size() - 1; k-- > 0;) sum = c[k] + y2 * sum;
+  return y2 * sum;
+}
+
+template <real_number Real>
+class flight {
+ public:
+  // sin_start, cos_start: sin and cos of 2 pi tau at the impact.
+  flight(const flight_constants<Real>& k, Real velocity, Real sin_start, Real cos_start)
+      : k_(&k), v_(std::move(velocity)), sin0_(std::move(sin_start)), cos0_(std::move(cos_start)) {}
+
+  const Real& initial_velocity() const { return v_; }
+  const Real& sin_start() const { return sin0_; }
+  const Real& cos_start() const { return cos0_; }
+  const flight_constants<Real>& constants() const { return *k_; }
+
+  flight_point<Real> at(const Real& s) const {
+    Real sp;
+    Real cp;
+#ifdef CHATTER_COUNT_AT
+    CHATTER_COUNT_AT
+#endif
+    sin_cos(k_->pi * s, sp, cp);
+    const Real y = k_->two_pi * s;
+    const Real sin_y = 2 * sp * cp;
+    const Real versine = 2 * sp * sp;  // 1 - cos y without cancellation
+    using std::abs;
+    if (abs(y) >= Real(1) / 2) return evaluate(s, sin_y, versine);
+    // Near s = 0 keep xi / s as the primary quantity: sp / s <= pi cannot
+    // underflow, and the series carries sin y - y.
+    const Real versine_over_s = 2 * sp * (sp / s);
+    const Real rate = v_ - s + k_->kappa_over_two_pi_sq * (cos0_ * k_->two_pi * sin_minus_identity_over_identity(y, sin_y) -
+                                                         sin0_ * versine_over_s);
+    return complete(s, rate * s, rate, sin_y, versine);
+  }
+
+  // The same at a time s where the phase tau + s is known to have sine sin_end
+  // and cosine cos_end (a detachment or attachment phase): no sincos needed.
+  // 1 - cos y then comes from a difference, so this is used only for y >= 1,
+  // where that costs at most a few ulps.
+  flight_point<Real> at_known_phase(const Real& s, const Real& sin_end, const Real& cos_end) const {
+    const Real y = k_->two_pi * s;
+    if (y < Real(1)) return at(s);
+#ifdef CHATTER_COUNT_KNOWN
+    CHATTER_COUNT_KNOWN
+#endif
+    const Real sin_y = sin_end * cos0_ - cos_end * sin0_;
+    const Real versine = Real(1) - (cos_end * cos0_ + sin_end * sin0_);
+    return evaluate(s, sin_y, versine);
+  }
+
+  // xi'(p.s + d) from the evaluation p, for the small step d that a converged root
+  // lies from its last evaluation, without a new sincos. Beyond the first two
+  // derivatives the flight's derive from the forcing alone,
+  // xi^(n+2) = -4 pi^2 xi^(n) for n >= 3 and xi'''' = -4 pi^2 (xi'' + 2), so a
+  // Taylor step to d^4 is exact up to a d^5 term, which is below the type's
+  // epsilon wherever it is used (|2 pi d| < eps^(1/6) / 2); larger steps take the
+  // closed form with a sincos.
+  Real velocity_after(const flight_point<Real>& p, const Real& d) const {
+    using std::abs;
+    if (abs(d) < k_->taylor_step_limit) {
+      const Real fourth = -k_->four_pi_sq * (p.acceleration + 2);
+      const Real fifth = -k_->four_pi_sq * p.jerk;
+      return p.velocity + d * (p.acceleration + d * (p.jerk / 2 + d * (fourth / 6 + d * (fifth / 24))));
+    }
+    Real sin_y;
+    Real cos_y;
+    sin_cos(k_->two_pi * d, sin_y, cos_y);
+    const Real kappa_sin = -(p.acceleration / 2 + 1);        // kappa sin 2 pi (tau + s)
+    const Real kappa_cos = -p.jerk / (2 * k_->two_pi);       // kappa cos 2 pi (tau + s)
+    return p.velocity - 2 * d + (kappa_cos * (cos_y - 1) - kappa_sin * sin_y) / k_->pi;
+  }
+
+  // The flight is over by this time: xi(s) <= v s - s^2 + kappa s / pi + kappa / pi^2,
+  // whose positive root (b + sqrt(b^2 + 4 kappa / pi^2)) / 2, b = v + kappa / pi,
+  // is at most b + kappa^(1/2) / pi. The looser form needs no square root per flight.
+  Real duration_bound() const { return v_ + k_->kappa_over_pi + k_->sqrt_kappa_over_pi; }
+
+  // Size of the terms that make up xi(s): rounding errors in xi are relative to it.
+  Real gap_scale(const Real& s) const {
+    using std::abs;
+    return abs(v_) * s + s * s + k_->kappa_over_two_pi_sq * (2 + k_->two_pi * s);
+  }
+
+ private:
+  // xi and its derivatives from sin y and 1 - cos y, for y >= 1/2 where the
+  // direct form of xi loses nothing.
+  flight_point<Real> evaluate(const Real& s, const Real& sin_y, const Real& versine) const {
+    const Real y = k_->two_pi * s;
+    const Real gap = s * (v_ - s) + k_->kappa_over_two_pi_sq * (cos0_ * (sin_y - y) - sin0_ * versine);
+    return complete(s, gap, gap / s, sin_y, versine);
+  }
+
+  flight_point<Real> complete(const Real& s, const Real& gap, const Real& rate, const Real& sin_y,
+                              const Real& versine) const {
+    flight_point<Real> p;
+    p.s = s;
+    p.gap_rate = rate;
+    p.gap = gap;
+    p.velocity = v_ - 2 * s - k_->kappa_over_pi * (sin0_ * sin_y + cos0_ * versine);
+    p.acceleration = -2 * (Real(1) + k_->kappa * (sin0_ * (Real(1) - versine) + cos0_ * sin_y));
+    p.jerk = -2 * k_->two_pi * k_->kappa * (cos0_ * (Real(1) - versine) - sin0_ * sin_y);
+    return p;
+  }
+
+  const flight_constants<Real>* k_;
+  Real v_;
+  Real sin0_;
+  Real cos0_;
+};
+
+}  // namespace chatter

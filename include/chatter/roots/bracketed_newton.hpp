@@ -1,0 +1,98 @@
+#pragma once
+// Newton's (or Halley's) method kept inside a bracket that always holds the root: a step that
+// leaves the bracket or does not halve the previous one is replaced by
+// bisection (geometric while the bracket spans more than a factor 4 and lies
+// above zero, so a root near 1e-300 in [1e-300, 1] costs a few dozen steps at
+// worst, not a thousand). The caller orients the function: value > 0 left of the
+// root, value <= 0 right of it.
+#include <cmath>
+
+#include "chatter/real.hpp"
+#include "chatter/roots/tolerance.hpp"
+
+namespace chatter {
+
+// What one evaluation tells the solver. With a second derivative the step is
+// Halley's (cubic convergence); without one (zero) it is Newton's. `stop` ends
+// the search at once (the caller learned what it needed from this point).
+template <real_number Real>
+struct newton_sample {
+  Real value;
+  Real derivative;
+  Real second_derivative = Real(0);
+  Real third_derivative = Real(0);  // sharpens the convergence test of Halley's step
+  bool stop = false;
+};
+
+template <real_number Real>
+struct root_bracket {
+  Real root;        // best estimate
+  Real lo;          // value > 0 here (or the initial lower end)
+  Real hi;          // value <= 0 here (or the initial upper end)
+  Real last_x;      // where the last evaluation was made
+  int evaluations = 0;
+  bool stopped = false;  // ended by the sample's stop flag
+};
+
+template <real_number Real, class Evaluate>
+root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real x, const tolerance<Real>& tol) {
+  using std::abs;
+  using std::sqrt;
+  const Real& rel = tol.relative();
+  auto bisect = [](const Real& a, const Real& b) {
+    if (a > Real(0) && b > 4 * a) return Real(sqrt(a) * sqrt(b));
+    return Real((a + b) / 2);
+  };
+  if (!(x > lo && x < hi)) x = bisect(lo, hi);
+  Real previous_step = 2 * (hi - lo);
+  root_bracket<Real> out{x, lo, hi, x, 0, false};
+  const int max_evaluations = 4 * tol.bits() + 64;
+  while (out.evaluations < max_evaluations) {
+    const newton_sample<Real> f = evaluate(x);
+    ++out.evaluations;
+    out.last_x = x;
+    if (f.stop) {
+      out.root = x;
+      out.stopped = true;
+      break;
+    }
+    if (f.value == Real(0)) {
+      out.root = out.lo = out.hi = x;
+      break;
+    }
+    (f.value > Real(0) ? out.lo : out.hi) = x;
+    // Halley's step where its denominator keeps the sign of Newton's, else Newton's.
+    const Real halley = 2 * f.derivative * f.derivative - f.value * f.second_derivative;
+    const bool use_halley = halley > Real(0);
+    Real next = use_halley ? Real(x - 2 * f.value * f.derivative / halley) : Real(x - f.value / f.derivative);
+    Real step = abs(next - x);
+    // Converged when the error left after this step is below the tolerance, which
+    // saves the evaluation that would only confirm it. Once the step is small the
+    // error laws hold: Newton's e' = (f''/2f') e^2, Halley's
+    // e' = ((f''/2f')^2 - f'''/6f') e^3, with e ~ step. Halley's constant is taken
+    // as the sum of the magnitudes (where the two terms cancel, higher orders
+    // take over) and a factor 4 covers the constants drifting over the step.
+    bool error_law_met = false;
+    if (f.second_derivative != Real(0) && step <= abs(x) / 1024) {
+      const Real c2 = f.second_derivative / (2 * f.derivative);
+      const Real left = use_halley ? Real((c2 * c2 + abs(f.third_derivative / (6 * f.derivative))) * step * step * step)
+                                   : Real(abs(c2) * step * step);
+      error_law_met = 4 * left <= rel * abs(next);
+    }
+    if (is_finite(next) && (step <= rel * abs(x) || (error_law_met && next >= out.lo && next <= out.hi))) {
+      out.root = next;
+      break;
+    }
+    if (!is_finite(next) || !(next > out.lo && next < out.hi) || !(step <= previous_step / 2)) {
+      next = bisect(out.lo, out.hi);
+      step = abs(next - x);
+    }
+    previous_step = step;
+    out.root = next;
+    if (out.hi - out.lo <= rel * abs(out.hi) || next == x) break;
+    x = next;
+  }
+  return out;
+}
+
+}  // namespace chatter

@@ -1,0 +1,238 @@
+#pragma once
+// The first landing of a flight: the smallest s > 0 with xi(s) = 0, guaranteed.
+//
+// xi'' = -2 c(tau + s) keeps its sign between consecutive zeros of c, so the
+// flight splits into pieces on which xi is concave (c > 0, sticking phases) or
+// convex (c < 0, lift-off phases). Walking the pieces in order with xi > 0 at the
+// start of each one:
+//  - concave piece: a root exists iff xi <= 0 at its end, and then exactly one;
+//  - convex piece: none if xi' >= 0 at its start; one if xi <= 0 at its end;
+//    otherwise the sign of the minimum decides (none, a grazing touch, or two
+//    roots of which we want the first). The tangents at the two ends bound the
+//    minimum from below, so most pieces are settled without a search.
+// No sampling grid is involved, so a thin grazing excursion cannot be skipped.
+// The walk ends before duration_bound(), past which xi < 0 for certain, and
+// jumps over the pieces where a lower bound of xi is positive.
+#include <algorithm>
+#include <cmath>
+
+#include "chatter/error.hpp"
+#include "chatter/model/departure.hpp"
+#include "chatter/model/flight.hpp"
+#include "chatter/real.hpp"
+#include "chatter/roots/bracketed_newton.hpp"
+#include "chatter/roots/tolerance.hpp"
+
+namespace chatter {
+
+template <real_number Real>
+struct landing {
+  Real s;           // flight time
+  Real velocity;    // xi'(s) <= 0, the relative velocity just before the impact
+  bool grazing;     // the flight ends tangentially: xi(s) = xi'(s) = 0
+  int evaluations;  // flight evaluations (one sincos each) spent
+};
+
+namespace detail {
+
+// Root of xi in (lo, hi] given xi > 0 just after lo and xi(hi) <= 0. On the
+// first piece (a == 0) it solves xi(s)/s = 0, which removes the trivial root.
+template <real_number Real>
+landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
+                            const tolerance<Real>& tol, int evaluations) {
+  flight_point<Real> last{};
+  auto evaluate = [&](const Real& x) {
+    last = f.at(x);
+    if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
+      const Real inverse = Real(1) / x;
+      const Real slope = (last.velocity - last.gap_rate) * inverse;
+      const Real curvature = (last.acceleration - 2 * slope) * inverse;
+      return newton_sample<Real>{last.gap_rate, slope, curvature, (last.jerk - 3 * curvature) * inverse};
+    }
+    return newton_sample<Real>{last.gap, last.velocity, last.acceleration, last.jerk};
+  };
+  const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tol);
+  // The root lies within a converged step of the last evaluation: carrying xi'
+  // over that step is as accurate as a new evaluation, and cheaper.
+  Real v = f.velocity_after(last, Real(r.root - last.s));
+  if (v > Real(0)) v = Real(0);
+  return {r.root, v, false, evaluations + r.evaluations};
+}
+
+// A starting point for the root in (a, b) from what the ends already tell: one
+// Newton step on the cubic Hermite interpolant of xi (values and slopes at a
+// and b) from the tangent root at b. More steps cost more than the evaluations
+// they save (measured: bench_impact_map). The solver's bracket keeps it safe.
+template <real_number Real>
+Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, const Real& b, const Real& gap_b,
+                   const Real& velocity_b) {
+  const Real h = b - a;
+  // p(t) = gap_a + t (h velocity_a) + t^2 c2 + t^3 c3 on t in [0, 1].
+  const Real m0 = h * velocity_a;
+  const Real m1 = h * velocity_b;
+  const Real c2 = 3 * (gap_b - gap_a) - 2 * m0 - m1;
+  const Real c3 = 2 * (gap_a - gap_b) + m0 + m1;
+  Real t = Real(1) - gap_b / m1;
+  const Real p = gap_a + t * (m0 + t * (c2 + t * c3));
+  const Real dp = m0 + t * (2 * c2 + t * 3 * c3);
+  if (dp < Real(0)) t -= p / dp;
+  if (!(t > Real(0) && t < Real(1))) t = Real(1) - gap_b / m1;
+  return a + t * h;
+}
+
+}  // namespace detail
+
+template <real_number Real>
+landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real>& pieces,
+                            const tolerance<Real>& tol) {
+  using std::max;
+  using std::min;
+  const Real v0 = f.initial_velocity();
+  const Real& kappa = f.constants().kappa;
+  const Real s_end = f.duration_bound() * (1 + 16 * epsilon<Real>());
+  int evaluations = 0;
+
+  Real a(0);
+  Real gap_a(0);
+  Real velocity_a = v0;
+  // Piece j = 2 m + (odd ? 1 : 0) ends at first_end + m (+ the length of the second
+  // piece if odd): computed, not accumulated, so long flights keep their phases.
+  Real m(0);
+  bool odd = false;
+  const Real second_length = pieces.starts_concave ? pieces.convex_length : pieces.concave_length;
+  auto piece_end = [&](const Real& m_, bool odd_) {
+    return odd_ ? Real(pieces.first_end + m_ + second_length) : Real(pieces.first_end + m_);
+  };
+  bool concave = pieces.single_piece || pieces.starts_concave;
+  Real b = pieces.single_piece ? s_end : pieces.first_end;
+  // High above the table xi(s) >= s (v - kappa / pi - s) - kappa / pi^2 > 0 for s in
+  // (far_lo, far_hi): the walk may jump over every piece there (a backward orbit
+  // gains a factor 1 / r in velocity per impact; its flights soon span thousands of periods).
+  Real far_lo(0);
+  Real far_hi(0);
+  {
+    using std::sqrt;
+    const Real p = v0 - f.constants().kappa_over_pi;
+    const Real disc = p * p - 8 * f.constants().kappa_over_two_pi_sq;
+    if (p > Real(8) && disc > Real(0)) {
+      far_lo = (p - sqrt(disc)) / 2;
+      far_hi = (p + sqrt(disc)) / 2;
+    }
+  }
+  // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
+  auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
+    // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
+    const Real lo = min(Real(v0 / (1 + kappa)), Real(b_ / 2));
+    const Real c0 = Real(1) + kappa * f.sin_start();
+    const Real guess = c0 > Real(0) ? Real(v0 / c0) : fallback_guess;
+    return detail::solve_landing(f, lo, b_, true, guess, tol, evaluations);
+  };
+  for (;;) {
+    const bool last_piece = !(b < s_end);
+    if (last_piece) {
+      b = s_end;
+      // xi(s_end) < 0 by the bound: the root is in (a, s_end] and, on a concave piece or
+      // a convex one that starts downwards, it is the only one there. No need to look.
+      if (concave) {
+        if (a == Real(0)) return solve_from_start(b, Real(b / 2));
+        const Real guess = velocity_a < Real(0) ? Real(a - gap_a / velocity_a) : Real((a + b) / 2);
+        return detail::solve_landing(f, a, b, false, guess, tol, evaluations);
+      }
+      if (velocity_a < Real(0)) return detail::solve_landing(f, a, b, false, a, tol, evaluations);
+    }
+    if (b > a) {
+      const flight_point<Real> fb =
+          last_piece ? f.at(b)
+                     : f.at_known_phase(b, pieces.sin_boundary,
+                                        concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end));
+      ++evaluations;
+      if (concave) {
+        if (fb.gap <= Real(0)) {
+          if (a == Real(0)) return solve_from_start(b, b);
+          const Real guess = detail::hermite_guess(a, gap_a, velocity_a, b, fb.gap, fb.velocity);
+          return detail::solve_landing(f, a, b, false, guess, tol, evaluations);
+        }
+      } else if (velocity_a < Real(0)) {
+        if (fb.gap <= Real(0)) {
+          return detail::solve_landing(f, a, b, false, a, tol, evaluations);
+        }
+        if (fb.velocity > Real(0)) {
+          // Interior minimum. The tangents at a and b meet above zero: no root.
+          const Real x_t = (fb.gap - gap_a + velocity_a * a - fb.velocity * b) / (velocity_a - fb.velocity);
+          const Real resolution = tolerance<Real>::gap_resolution(f.gap_scale(b));
+          const Real lower_bound = gap_a + velocity_a * (x_t - a);
+          if (!(lower_bound > resolution)) {
+            Real min_lo = a;
+            Real min_hi = b;
+            bool crosses = false;
+            flight_point<Real> at_min{};
+            auto evaluate = [&](const Real& x) {
+              at_min = f.at(x);
+              if (at_min.velocity < Real(0)) {
+                min_lo = x;
+              } else {
+                min_hi = x;
+              }
+              const Real end = at_min.velocity < Real(0) ? min_hi : min_lo;
+              crosses = at_min.gap < -resolution;
+              const bool clear = at_min.gap + at_min.velocity * (end - x) > resolution;
+              // Orientation for the solver: -xi' is positive left of the minimum.
+              return newton_sample<Real>{-at_min.velocity, -at_min.acceleration, Real(0), Real(0), crosses || clear};
+            };
+            const Real guess = a - velocity_a * (b - a) / (fb.velocity - velocity_a);
+            const root_bracket<Real> minimum = bracketed_newton(evaluate, a, b, guess, tol);
+            evaluations += minimum.evaluations;
+            if (crosses) {
+              // Near the minimum xi is a parabola: start Newton at its left root, not at
+              // a, from where Newton creeps linearly towards a near-double root.
+              using std::sqrt;
+              const Real guess_root = at_min.s - sqrt(-2 * at_min.gap / at_min.acceleration);
+              return detail::solve_landing(f, a, at_min.s, false, guess_root, tol, evaluations);
+            }
+            if (!minimum.stopped && !(at_min.gap > resolution)) {
+              // The minimum touches zero within what this precision resolves.
+              return {minimum.root, Real(0), true, evaluations};
+            }
+          }
+        }
+      }
+      a = b;
+      gap_a = fb.gap;
+      velocity_a = fb.velocity;
+    }
+    if (last_piece) {
+      throw error("internal: no landing found before the flight's duration bound");
+    }
+    if (a >= far_lo && far_hi - a > Real(4)) {
+      // Jump to the last piece end below far_hi: nothing in between can be a root.
+      using std::floor;
+      const Real room = far_hi - pieces.first_end;
+      Real m_even = floor(room);
+      Real m_odd = floor(room - second_length);
+      if (!(piece_end(m_even, false) < far_hi)) m_even -= 1;
+      if (!(piece_end(m_odd, true) < far_hi)) m_odd -= 1;
+      const bool jump_odd = piece_end(m_odd, true) > piece_end(m_even, false);
+      const Real m_jump = jump_odd ? m_odd : m_even;
+      const Real b_jump = piece_end(m_jump, jump_odd);
+      if (b_jump > a) {
+        const bool ends_concave = jump_odd != pieces.starts_concave;
+        const flight_point<Real> fj = f.at_known_phase(
+            b_jump, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end));
+        ++evaluations;
+        a = b_jump;
+        gap_a = fj.gap;
+        velocity_a = fj.velocity;
+        m = m_jump;
+        odd = jump_odd;
+      }
+    }
+    // On to the next piece.
+    if (odd) m += 1;
+    odd = !odd;
+    concave = odd != pieces.starts_concave;
+    b = piece_end(m, odd);
+    if (!(b > a)) throw error("internal: the flight's pieces are below the resolution of the real type");
+  }
+}
+
+}  // namespace chatter

@@ -1,0 +1,43 @@
+#pragma once
+// Tolerances as policy objects in bits of the real type, never literals tuned
+// for double: a root is accepted when its bracket or last Newton step is below
+// 2^-bits of the root itself.
+#include <algorithm>
+#include <cmath>
+
+#include "chatter/real.hpp"
+
+namespace chatter {
+
+template <real_number Real>
+class tolerance {
+ public:
+  // Default: all but 3 bits of the type.
+  tolerance() : tolerance(precision_bits<Real>() - 3) {}
+  explicit tolerance(int bits) : bits_(bits), relative_(relative_for(bits)) {}
+
+  int bits() const { return bits_; }
+  const Real& relative() const { return relative_; }
+
+  // Phases within this of a detachment or attachment phase count as that phase:
+  // a few ulps of the absolute phase, at least a few ulps of one period.
+  static Real phase_snap(const Real& tau) {
+    using std::abs;
+    return 4 * epsilon<Real>() * std::max(Real(1), Real(abs(tau)));
+  }
+
+  // Gap values within this of zero cannot be told apart from zero at this
+  // precision: the rounding error of xi is relative to the size of its terms.
+  static Real gap_resolution(const Real& gap_scale) { return 16 * epsilon<Real>() * gap_scale; }
+
+ private:
+  static Real relative_for(int bits) {
+    using std::ldexp;
+    return ldexp(Real(1), -bits);
+  }
+
+  int bits_;
+  Real relative_;
+};
+
+}  // namespace chatter

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian packages chatter needs, only those that are missing.
+# Sourced or run by ./run and ./test; nothing is downloaded from anywhere else.
+set -euo pipefail
+packages=(g++ cmake make bc libgtest-dev libbenchmark-dev libcli11-dev libboost-dev libfmt-dev libmpfr-dev libgmp-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

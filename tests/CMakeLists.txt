@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per layer keeps rebuilds small; each mirrors a folder of include/chatter.
+function(chatter_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE chatter::chatter GTest::gtest_main chatter_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+chatter_test(model_tests model/phase_test.cpp model/flight_test.cpp model/parameters_test.cpp)
+chatter_test(roots_tests roots/bracketed_newton_test.cpp roots/first_landing_test.cpp)
+chatter_test(impact_map_tests impact_map_test.cpp impact_map_precision_test.cpp iterate_test.cpp)
+chatter_test(io_tests io/real_text_test.cpp)
+
+add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:chatter_cli>)
+add_test(NAME consumer.find_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)

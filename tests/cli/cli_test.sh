@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# The command-line contract: outputs, and the bad-input rule (one 'error:' line
+# on standard error, exit status 2, nothing on standard output).
+set -u
+chatter=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); }
+fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+
+# expect_error "description" "stdin" args...
+expect_error() {
+  local what=$1 input=$2
+  shift 2
+  printf '%b' "$input" | "$chatter" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$tmp/err")
+  if [ "$rc" -ne 2 ]; then fail "$what: exit $rc, expected 2"; return; fi
+  if [ -s "$tmp/out" ]; then fail "$what: wrote to stdout: $(head -c 200 "$tmp/out")"; return; fi
+  if [ "$lines" -ne 1 ] || ! grep -q '^error: ' "$tmp/err"; then fail "$what: stderr is not one error line: $(cat "$tmp/err")"; return; fi
+  pass
+}
+
+expect_error "nan kappa" "0,1\n" map --kappa nan --r 0.8
+expect_error "inf kappa" "0,1\n" map --kappa inf --r 0.8
+expect_error "negative kappa" "0,1\n" map --kappa -1 --r 0.8
+expect_error "r = 1" "0,1\n" map --kappa 1.1 --r 1
+expect_error "r = 0" "0,1\n" map --kappa 1.1 --r 0
+expect_error "r nan" "0,1\n" map --kappa 1.1 --r nan
+expect_error "negative w" "0,-1\n" map --kappa 1.1 --r 0.8
+expect_error "nan tau" "nan,1\n" map --kappa 1.1 --r 0.8
+expect_error "inf w" "0,inf\n" map --kappa 1.1 --r 0.8
+expect_error "malformed line after good ones" "0,1\n0.5,1\n0.5;1\n" map --kappa 1.1 --r 0.8
+expect_error "three fields" "0,1,2\n" map --kappa 1.1 --r 0.8
+expect_error "header not first" "0,1\ntau,w\n" map --kappa 1.1 --r 0.8
+expect_error "unknown option" "0,1\n" map --kappa 1.1 --r 0.8 --bogus
+expect_error "unknown precision" "0,1\n" map --kappa 1.1 --r 0.8 --precision float
+expect_error "missing r" "0,1\n" map --kappa 1.1
+expect_error "no subcommand" ""
+expect_error "orbit nan w" "" orbit --kappa 1.1 --r 0.8 --w nan -n 3
+expect_error "orbit negative w" "" orbit --kappa 1.1 --r 0.8 --w -0.5 -n 3
+expect_error "orbit n = 0" "" orbit --kappa 1.1 --r 0.8 -n 0
+expect_error "orbit n not a number" "" orbit --kappa 1.1 --r 0.8 -n many
+expect_error "orbit bad tau" "" orbit --kappa 1.1 --r 0.8 --tau 1e999 -n 3
+expect_error "quad range" "0,1e99999\n" map --kappa 1.1 --r 0.8 --precision quad
+
+# The error line names the value and the rule.
+printf '0,1\n0.5,-2\n' | "$chatter" map --kappa 1.1 --r 0.8 2>"$tmp/err" >/dev/null
+grep -q "line 2" "$tmp/err" && grep -q -- "-2" "$tmp/err" && grep -q ">= 0" "$tmp/err" && pass || fail "error names line, value, rule: $(cat "$tmp/err")"
+"$chatter" map --kappa 1.1 --r 1.5 </dev/null 2>"$tmp/err" >/dev/null
+grep -q "1.5" "$tmp/err" && grep -q "(0, 1)" "$tmp/err" && pass || fail "r rule: $(cat "$tmp/err")"
+
+# map: header, 17 significant digits, events.
+out=$(printf 'tau,w\n0,1\n0.3,0\n' | "$chatter" map --kappa 1.1 --r 0.8)
+[ "$(echo "$out" | head -1)" = "tau,w,tau_next,w_next,event" ] && pass || fail "map header: $out"
+[ "$(echo "$out" | sed -n 2p)" = "0,1,0.59658749477223705,0.66474650963274273,flight" ] && pass || fail "map row: $out"
+echo "$out" | sed -n 3p | grep -q ',stick$' && pass || fail "stick event: $out"
+
+# map --inverse undoes map (to the printed digits).
+fwd=$(printf '0.2,1.5\n' | "$chatter" map --kappa 1.8 --r 0.8 | sed -n 2p | cut -d, -f3,4)
+back=$(echo "$fwd" | "$chatter" map --kappa 1.8 --r 0.8 --inverse | sed -n 2p | cut -d, -f3,4)
+python3 -c "import sys; a,b=map(float,'$back'.split(',')); sys.exit(0 if abs(a-0.2)<1e-13 and abs(b-1.5)<1e-13 else 1)" && pass || fail "inverse: $back"
+
+# Higher precisions print more digits and parse the text at that precision.
+q=$(printf '0.1,1\n' | "$chatter" map --kappa 1.1 --r 0.8 --precision quad | sed -n 2p | cut -d, -f1)
+[ "$q" = "0.100000000000000000000000000000000005" ] && pass || fail "quad parses text: $q"
+m=$(printf '0,1\n' | "$chatter" map --kappa 1.1 --r 0.8 --precision mpfr50 | sed -n 2p | cut -d, -f3)
+case "$m" in 0.596587494772237059736002563519158134474985425943*) pass ;; *) fail "mpfr50 digits: $m" ;; esac
+
+# orbit: header and N + 1 rows; --summary one line.
+rows=$("$chatter" orbit --kappa 1.8 --r 0.8 --tau 0 --w 1 -n 100 | wc -l)
+[ "$rows" -eq 102 ] && pass || fail "orbit rows: $rows"
+"$chatter" orbit --kappa 1.8 --r 0.8 -n 100 | head -2 | tail -1 | grep -q '^0,0,1,0,start$' && pass || fail "orbit start row"
+last=$("$chatter" orbit --kappa 1.8 --r 0.8 -n 100 | tail -1 | cut -d, -f2,3)
+sum=$("$chatter" orbit --kappa 1.8 --r 0.8 -n 100 --summary)
+[ "$(echo "$sum" | wc -l)" -eq 1 ] && pass || fail "summary lines: $sum"
+[ "$sum" = "impacts=100 tau=${last%,*} w=${last#*,} event=flight" ] && pass || fail "summary vs orbit: $sum / $last"
+rest=$("$chatter" orbit --kappa 0.5 --r 0.8 --tau 0.3 --w 0 -n 10 --summary)
+[ "$rest" = "impacts=0 tau=0.29999999999999999 w=0 event=rest" ] && pass || fail "rest: $rest"
+
+# --help works and exits 0.
+"$chatter" map --help >/dev/null && pass || fail "map --help"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

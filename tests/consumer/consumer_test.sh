@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the built library into a scratch prefix and builds a consumer with find_package(chatter).
+set -euo pipefail
+build=$1
+source=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+cmake -S "$source" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$tmp/build" >/dev/null
+out=$("$tmp/build/consumer")
+case "$out" in
+  0.596587494772237*) echo "consumer found chatter and computed P(0, 1) = $out" ;;
+  *) echo "unexpected output: $out"; exit 1 ;;
+esac

@@ -1,0 +1,54 @@
+#include "chatter/io/real_text.hpp"
+
+#include <gtest/gtest.h>
+
+#include "chatter/error.hpp"
+#include "chatter/real_types.hpp"
+
+namespace chatter {
+namespace {
+
+TEST(RealText, DecimalSyntax) {
+  for (const char* ok : {"1", "-2.5", "+.5", "5.", "1e-300", "3.25E+4", "0"}) EXPECT_TRUE(is_decimal_syntax(ok)) << ok;
+  for (const char* bad : {"", ".", "e5", "1e", "1.2.3", "nan", "inf", "0x10", "1,5", " 1", "1 ", "--1", "1e+"})
+    EXPECT_FALSE(is_decimal_syntax(bad)) << bad;
+}
+
+TEST(RealText, ParsesEachPrecisionFromTheText) {
+  EXPECT_EQ(parse_real<double>("0.1"), 0.1);
+  EXPECT_EQ(parse_real<double>("+2"), 2.0);
+  EXPECT_EQ(parse_real<long double>("0.1"), 0.1L);
+  // 0.1 in quad and in 50 digits is not the double 0.1: the text is parsed at that precision.
+  EXPECT_NE(parse_real<quad>("0.1"), quad(0.1));
+  EXPECT_LT(abs(parse_real<quad>("0.1") * 10 - 1), quad(1e-33));
+  EXPECT_LT(abs(parse_real<mpfr50>("0.1") * 10 - 1), mpfr50("1e-49"));
+  EXPECT_EQ(parse_real<double>("1e-320"), 1e-320);  // subnormal is a value
+  EXPECT_EQ(parse_real<double>("1e-400"), 0.0);     // so is underflow to zero
+}
+
+TEST(RealText, RejectsWithTheTextInTheMessage) {
+  for (const char* bad : {"nan", "inf", "abc", "1x", "1e999"}) {
+    try {
+      parse_real<double>(bad);
+      ADD_FAILURE() << bad;
+    } catch (const error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(parse_real<quad>("1e99999"), error);
+  EXPECT_THROW(parse_real<mpfr50>("nan"), error);
+}
+
+TEST(RealText, FormatsWithRoundTripDigits) {
+  EXPECT_EQ(format_real(0.1), "0.10000000000000001");
+  EXPECT_EQ(format_real(1.0), "1");
+  EXPECT_EQ(parse_real<double>(format_real(1.0 / 3)), 1.0 / 3);
+  const quad q = parse_real<quad>("1") / 3;
+  EXPECT_EQ(parse_real<quad>(format_real(q)), q);
+  const mpfr50 m = parse_real<mpfr50>("2") / 7;
+  EXPECT_EQ(parse_real<mpfr50>(format_real(m)), m);
+  EXPECT_EQ(format_real(q).size(), 38U);  // "0." and 36 digits
+}
+
+}  // namespace
+}  // namespace chatter

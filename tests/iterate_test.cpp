@@ -1,0 +1,55 @@
+#include "chatter/iterate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace chatter {
+namespace {
+
+TEST(Iterate, HandsEveryImpactToTheObserverInOrder) {
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  std::vector<impact_state<double>> seen;
+  const orbit_end<double> end = iterate<double>(forward_map<double>{map}, {0.0, 1.0}, 50,
+                                                [&](std::int64_t n, const step_result<double>& r) {
+                                                  EXPECT_EQ(n, static_cast<std::int64_t>(seen.size()) + 1);
+                                                  seen.push_back(r.state);
+                                                });
+  ASSERT_EQ(seen.size(), 50U);
+  EXPECT_EQ(end.steps, 50);
+  EXPECT_EQ(end.state, seen.back());
+  // The same as stepping by hand.
+  impact_state<double> x{0.0, 1.0};
+  for (const impact_state<double>& y : seen) {
+    x = map.forward(x).state;
+    EXPECT_EQ(x, y);
+  }
+}
+
+TEST(Iterate, PowerAndInversePowerCancel) {
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const impact_state<double> x{0.2, 2.0};
+  const impact_state<double> y = power(map, x, 5);
+  const impact_state<double> back = power(map, y, -5);
+  // Five steps of a map that expands by up to ~10 per step near its stretching regions.
+  EXPECT_NEAR(back.tau, x.tau, 1e-9);
+  EXPECT_NEAR(back.w, x.w, 1e-9);
+  EXPECT_EQ(power(map, x, 0), x);
+}
+
+TEST(Iterate, EndsWhenTheBallComesToRest) {
+  const impact_map<double> map(parameters<double>(0.5, 0.8));
+  const orbit_end<double> end = iterate<double>(forward_map<double>{map}, {0.3, 0.0}, 1000);
+  EXPECT_EQ(end.steps, 0);
+  EXPECT_EQ(end.last, event::rest);
+}
+
+TEST(Iterate, ObserverCanStopTheOrbit) {
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const orbit_end<double> end = iterate<double>(forward_map<double>{map}, {0.0, 1.0}, 1000,
+                                                [](std::int64_t n, const step_result<double>&) { return n < 7; });
+  EXPECT_EQ(end.steps, 7);
+}
+
+}  // namespace
+}  // namespace chatter
