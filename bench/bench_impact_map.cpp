@@ -3,8 +3,8 @@
 //
 // The pure map P meets the accumulation points of chattering: velocities then
 // fall like r^n. Here the orbit is iterated as a plain floating-point iteration
-// does it: once w is below the smallest normal number of the type it counts as
-// zero and the stick rule applies (design.md, "underflow"). Without that, double
+// does it, zeno_policy::underflow: once w is below the type's smallest normal
+// number it counts as zero and the stick rule applies. Without that, double
 // would sit at a subnormal false fixed point for good.
 //
 // Run: build/bin/bench_impact_map   (Release build; see README for figures)
@@ -21,22 +21,16 @@ using namespace chatter;
 
 constexpr double r = 0.8;
 
-template <real_number Real>
-impact_state<Real> plain_step(const impact_map<Real>& map, impact_state<Real> x) {
-  x = map.forward(x).state;
-  if (x.w < std::numeric_limits<Real>::min()) x.w = Real(0);
-  return x;
-}
 
 // The forward orbit from (0, 1): each impact depends on the previous one.
 template <real_number Real>
 void forward_orbit(benchmark::State& state) {
   const Real kappa = Real(static_cast<double>(state.range(0)) / 1000);
   const std::int64_t impacts = state.range(1);
-  const impact_map<Real> map{parameters<Real>(kappa, Real(r))};
+  const zeno_map<Real> plain{impact_map<Real>{parameters<Real>(kappa, Real(r))}, zeno_policy::underflow};
   for (auto _ : state) {
     impact_state<Real> x{Real(0), Real(1)};
-    for (std::int64_t n = 0; n < impacts; ++n) x = plain_step(map, x);
+    for (std::int64_t n = 0; n < impacts; ++n) x = plain(x).state;
     benchmark::DoNotOptimize(x);
   }
   state.SetItemsProcessed(state.iterations() * impacts);
@@ -48,10 +42,11 @@ void backward_of_orbit(benchmark::State& state) {
   const Real kappa = Real(static_cast<double>(state.range(0)) / 1000);
   const std::int64_t impacts = state.range(1);
   const impact_map<Real> map{parameters<Real>(kappa, Real(r))};
+  const zeno_map<Real> plain{map, zeno_policy::underflow};
   std::vector<impact_state<Real>> orbit;
   orbit.reserve(static_cast<std::size_t>(impacts));
   impact_state<Real> x{Real(0), Real(1)};
-  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain_step(map, x));
+  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain(x).state);
   for (auto _ : state) {
     for (const impact_state<Real>& y : orbit) benchmark::DoNotOptimize(map.backward(y));
   }

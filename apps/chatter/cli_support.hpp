@@ -27,6 +27,13 @@ decltype(auto) with_precision(std::string_view name, F&& f) {
   throw error("--precision '" + std::string(name) + "' is not one of double, long-double, quad, mpfr50");
 }
 
+// The --zeno values (CLI11 has checked the spelling).
+inline zeno_policy zeno_policy_named(std::string_view name) {
+  if (name == "stall") return zeno_policy::stall;
+  if (name == "underflow") return zeno_policy::underflow;
+  return zeno_policy::resolve;
+}
+
 // parse_real with the option's name in the message: "--kappa: 'x' is not ...".
 template <real_number Real>
 Real parse_option(std::string_view option, std::string_view text) {

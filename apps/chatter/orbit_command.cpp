@@ -18,18 +18,24 @@ void setup_orbit(CLI::App& app, orbit_options& o) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--inverse", o.inverse, "Iterate the backward map P^-1");
   app.add_flag("--summary", o.summary, "Write one line: impacts computed and the final state");
+  app.add_option("--zeno", o.zeno, "Accumulation points (forward only): resolve, stall or underflow")
+      ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
+      ->capture_default_str();
   add_precision_option(app, o.precision);
   app.footer(
-      "Writes CSV 'n,tau,w,flight_time,event', row 0 being the initial state. The orbit ends early if the ball\n"
-      "comes to rest for good (event 'rest'); --summary then reports the impacts actually computed.");
+      "Writes CSV 'n,tau,w,flight_time,event,tail_impacts', row 0 being the initial state. An accumulation point\n"
+      "is one row (event 'accumulation', or 'stuck' with --zeno stall): tau is tau_inf, w = 0, flight_time the\n"
+      "duration of the summed chattering tail, tail_impacts the impacts of that tail a double iteration would take\n"
+      "before underflowing. The orbit ends early at events rest, escape and stuck; --summary then reports the\n"
+      "impacts actually computed.");
 }
 
 void run_orbit(const orbit_options& o, std::ostream& out) {
   with_precision(o.precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
     const impact_state<Real> x0{parse_option<Real>("--tau", o.tau), parse_velocity<Real>("--w", o.w)};
-    const direction d = o.inverse ? direction::backward : direction::forward;
-    auto step = [&](const impact_state<Real>& x) { return map.step(x, d); };
+    const zeno_map<Real> forward(map, zeno_policy_named(o.zeno));
+    auto step = [&](const impact_state<Real>& x) { return o.inverse ? map.backward(x) : forward(x); };
     if (o.summary) {
       const orbit_end<Real> end = iterate<Real>(step, x0, o.impacts);
       out << fmt::format("impacts={} tau={} w={} event={}\n", end.steps, format_real(end.state.tau),
@@ -37,11 +43,11 @@ void run_orbit(const orbit_options& o, std::ostream& out) {
       return;
     }
     fmt::memory_buffer buffer;
-    fmt::format_to(std::back_inserter(buffer), "n,tau,w,flight_time,event\n0,{},{},0,start\n", format_real(x0.tau),
-                   format_real(x0.w));
+    fmt::format_to(std::back_inserter(buffer), "n,tau,w,flight_time,event,tail_impacts\n0,{},{},0,start,0\n",
+                   format_real(x0.tau), format_real(x0.w));
     iterate<Real>(step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
-      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{}\n", n, format_real(r.state.tau),
-                     format_real(r.state.w), format_real(r.flight_time), to_string(r.what));
+      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{}\n", n, format_real(r.state.tau),
+                     format_real(r.state.w), format_real(r.flight_time), to_string(r.what), r.tail_impacts);
       if (buffer.size() > (1U << 20)) {
         out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
         buffer.clear();

@@ -16,6 +16,7 @@ struct orbit_options {
   std::int64_t impacts = 0;
   bool inverse = false;
   bool summary = false;
+  std::string zeno = "resolve";
   std::string precision = "double";
 };
 

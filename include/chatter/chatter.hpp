@@ -1,5 +1,6 @@
 #pragma once
 // Everything of the library, with the precisions it is compiled for.
+#include "chatter/accumulation.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/io/real_text.hpp"

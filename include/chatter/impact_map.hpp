@@ -32,6 +32,11 @@ enum class event {
   escape,    // the real type cannot resolve the phase of this state or of its flight
              // (|tau| or the flight time beyond 2^(bits - 10) periods, as backward orbits
              // reach by gaining 1/r in velocity per impact): the state is returned unchanged
+  // Accumulation points (accumulation.hpp): the new state is (tau_inf, 0), reached after
+  // infinitely many impacts in the time flight_time (tail_impacts of them are below the
+  // type's underflow level).
+  accumulation,  // the ball comes to rest at tau_inf; the next step applies the stick rule
+  stuck,         // the pure map cannot pass tau_inf: (tau_inf, 0) is its limit for good
 };
 
 constexpr std::string_view to_string(event e) {
@@ -41,6 +46,8 @@ constexpr std::string_view to_string(event e) {
     case event::stick: return "stick";
     case event::rest: return "rest";
     case event::escape: return "escape";
+    case event::accumulation: return "accumulation";
+    case event::stuck: return "stuck";
   }
   return "?";
 }
@@ -52,6 +59,8 @@ struct step_result {
   Real flight_time;          // duration of the flight; 0 for rest. After a stick the
                              // lift-off phase is state.tau - flight_time.
   int evaluations;           // flight evaluations spent (one sincos each)
+  std::int64_t tail_impacts = 0;  // accumulation events: impacts of the summed tail before
+                                  // w would fall below the type's underflow level
 };
 
 // Everything P and P^-1 precompute from (kappa, r).

@@ -37,7 +37,8 @@ struct orbit_end {
 // Iterates `steps` times, calling observer(n, result) after step n = 1, 2, ...
 // An observer returning bool can end the orbit early by returning false.
 // Rest and escape events return the state unchanged (a rest is a fixed point of
-// the map, an escape has no resolvable image), so the orbit ends there.
+// the map, an escape has no resolvable image), so the orbit ends there; a stuck
+// event (accumulation.hpp) ends it at the limit it reports.
 template <real_number Real, class Map, class Observer>
   requires discrete_map<Map, Real>
 orbit_end<Real> iterate(const Map& map, impact_state<Real> x, std::int64_t steps, Observer&& observer) {
@@ -47,6 +48,10 @@ orbit_end<Real> iterate(const Map& map, impact_state<Real> x, std::int64_t steps
     last = r.what;
     if (r.what == event::rest || r.what == event::escape) return {x, n - 1, last};
     x = r.state;
+    if (r.what == event::stuck) {  // the limit of the pure map: every later iterate is x
+      observer(n, r);
+      return {x, n, last};
+    }
     if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
       if (!observer(n, r)) return {x, n, last};
     } else {

@@ -1,0 +1,122 @@
+#pragma once
+// Accumulation points (chattering, Zeno behaviour): infinitely many impacts with
+// velocities falling like r^n, in finite time. Three ways to iterate P through
+// them, chosen by the caller; the paper's paradox lives between them.
+//
+//  resolve    the physically exact motion: once the chattering is deep enough for
+//             its asymptotic tail to be exact to the type's precision, the tail is
+//             summed (tau_inf), the ball rests from tau_inf and lifts off at the next
+//             detachment instant (the stick rule of P from (tau_inf, 0)).
+//  stall      the pure map of the paper, which cannot go beyond an accumulation
+//             point: the orbit ends stuck at its limit (tau_inf, 0).
+//  underflow  a plain floating-point iteration: the velocities decay until they fall
+//             below the type's underflow level, count as zero, and the stick rule
+//             applies (about 3300 impacts per chattering episode in double at r = 0.8).
+//
+// The tail. From an impact at phase tau in S (c = c(tau) > 0) with small w, a flight
+// lasts s = (w/c)(1 - beta w) + O(w^3) and the next velocity is r w (1 + beta w) + O(w^3),
+// beta = 2 pi kappa cos(2 pi tau) / (3 c^2); c itself drifts by c' = 3 beta c^2 per unit time.
+// Summing the geometric series to second order gives the time to the accumulation point
+//   T = w / (c (1 - r)) - beta (w^2 / c) [2 r / ((1 - r)(1 - r^2)) + 1 / (1 - r^2)] + O(q^2 T),
+// q = 2 pi kappa w / c^2. The tail is used once q^2 < eps, so its error is below eps T.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string_view>
+
+#include "chatter/error.hpp"
+#include "chatter/impact_map.hpp"
+#include "chatter/model/phase.hpp"
+#include "chatter/real_types.hpp"
+
+namespace chatter {
+
+enum class zeno_policy { resolve, stall, underflow };
+
+constexpr std::string_view to_string(zeno_policy p) {
+  switch (p) {
+    case zeno_policy::resolve: return "resolve";
+    case zeno_policy::stall: return "stall";
+    case zeno_policy::underflow: return "underflow";
+  }
+  return "?";
+}
+
+// Velocities below this count as zero under the underflow policy: the type's
+// smallest normal number, but no lower than quad's (about 1e-4932). MPFR's
+// exponent range reaches 2^-(2^30), which a decay by r per impact would need
+// billions of impacts to reach.
+template <real_number Real>
+Real underflow_level() {
+  const Real own = std::numeric_limits<Real>::min();
+  const Real floor_ = Real(std::numeric_limits<quad>::min());
+  return own > floor_ ? own : floor_;
+}
+
+// The time from (tau, w) to the accumulation point, if the chattering is deep enough
+// for the asymptotic tail to hold to the type's precision; 0 otherwise.
+template <real_number Real>
+Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Real zero(0);
+  if (!(x.w > zero)) return zero;
+  const Real theta = two_pi<Real>() * reduce_phase(x.tau);
+  const Real c = Real(1) + p.kappa() * sin(theta);
+  if (!(c > zero)) return zero;
+  const Real q = two_pi<Real>() * p.kappa() * x.w / (c * c);
+  if (!(q * q < epsilon<Real>())) return zero;
+  const Real& r = p.r();
+  const Real beta = two_pi<Real>() * p.kappa() * cos(theta) / (3 * c * c);
+  const Real one(1);
+  return x.w / (c * (one - r)) -
+         beta * (x.w * x.w / c) * (2 * r / ((one - r) * (one - r * r)) + one / (one - r * r));
+}
+
+// Impacts until w r^n falls below the underflow level (what the tail stands for in
+// a plain iteration).
+template <real_number Real>
+std::int64_t impacts_to_underflow(const Real& w, const Real& r) {
+  using std::log;
+  const Real level = underflow_level<Real>();
+  if (!(w > level)) return 0;
+  const Real n = log(level / w) / log(r);
+  return static_cast<std::int64_t>(static_cast<double>(n)) + 1;
+}
+
+// P iterated under an accumulation policy: a discrete_map.
+template <real_number Real>
+class zeno_map {
+ public:
+  zeno_map(impact_map<Real> map, zeno_policy policy) : map_(std::move(map)), policy_(policy) {}
+
+  const impact_map<Real>& map() const { return map_; }
+  zeno_policy policy() const { return policy_; }
+
+  step_result<Real> operator()(const impact_state<Real>& x) const {
+    const Real zero(0);
+    if (policy_ != zeno_policy::underflow) {
+      const Real tail = chattering_tail(map_.params(), x);
+      if (tail > zero) return accumulate(x.tau + tail, tail, impacts_to_underflow(x.w, map_.params().r()));
+    }
+    step_result<Real> s = map_.forward(x);
+    if (s.state.w > zero && s.state.w < underflow_level<Real>()) {
+      // Deeper than the type resolves (resolve and stall reach this only where c
+      // is tiny, next to a detachment phase): the accumulation point is here.
+      return accumulate(s.state.tau, s.flight_time, 0);
+    }
+    return s;
+  }
+
+ private:
+  step_result<Real> accumulate(const Real& tau_inf, const Real& duration, std::int64_t tail) const {
+    const event what = policy_ == zeno_policy::stall ? event::stuck : event::accumulation;
+    return {{tau_inf, Real(0)}, what, duration, 0, tail};
+  }
+
+  impact_map<Real> map_;
+  zeno_policy policy_;
+};
+
+}  // namespace chatter
