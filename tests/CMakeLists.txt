@@ -13,6 +13,7 @@ chatter_test(model_tests model/phase_test.cpp model/flight_test.cpp model/parame
 chatter_test(roots_tests roots/bracketed_newton_test.cpp roots/first_landing_test.cpp)
 chatter_test(impact_map_tests impact_map_test.cpp impact_map_precision_test.cpp iterate_test.cpp)
 chatter_test(accumulation_tests accumulation_test.cpp)
+chatter_test(time_tests time/moreau_test.cpp time/motion_test.cpp)
 chatter_test(io_tests io/real_text_test.cpp)
 
 add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:chatter_cli>)

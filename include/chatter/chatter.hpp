@@ -12,6 +12,8 @@
 #include "chatter/model/state.hpp"
 #include "chatter/real.hpp"
 #include "chatter/real_types.hpp"
+#include "chatter/time/moreau.hpp"
+#include "chatter/time/motion.hpp"
 
 namespace chatter {
 

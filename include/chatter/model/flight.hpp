@@ -53,7 +53,7 @@ struct flight_constants {
 template <real_number Real>
 struct flight_point {
   Real s;
-  Real gap_rate;      // xi(s) / s
+  Real gap_rate;      // (xi(s) - xi(0)) / s
   Real gap;           // xi(s)
   Real velocity;      // xi'(s)
   Real acceleration;  // xi''(s) = -2 c(tau + s)
@@ -101,11 +101,17 @@ Real sin_minus_identity_over_identity(const Real& y, const Real& sin_y) {
 template <real_number Real>
 class flight {
  public:
-  // sin_start, cos_start: sin and cos of 2 pi tau at the impact.
-  flight(const flight_constants<Real>& k, Real velocity, Real sin_start, Real cos_start)
-      : k_(&k), v_(std::move(velocity)), sin0_(std::move(sin_start)), cos0_(std::move(cos_start)) {}
+  // sin_start, cos_start: sin and cos of 2 pi tau at the impact. A flight that
+  // does not start at an impact (a simulation's initial state) has a gap > 0 at s = 0.
+  flight(const flight_constants<Real>& k, Real velocity, Real sin_start, Real cos_start, Real initial_gap = Real(0))
+      : k_(&k),
+        v_(std::move(velocity)),
+        sin0_(std::move(sin_start)),
+        cos0_(std::move(cos_start)),
+        gap0_(std::move(initial_gap)) {}
 
   const Real& initial_velocity() const { return v_; }
+  const Real& initial_gap() const { return gap0_; }
   const Real& sin_start() const { return sin0_; }
   const Real& cos_start() const { return cos0_; }
   const flight_constants<Real>& constants() const { return *k_; }
@@ -127,7 +133,7 @@ class flight {
     const Real versine_over_s = 2 * sp * (sp / s);
     const Real rate = v_ - s + k_->kappa_over_two_pi_sq * (cos0_ * k_->two_pi * sin_minus_identity_over_identity(y, sin_y) -
                                                          sin0_ * versine_over_s);
-    return complete(s, rate * s, rate, sin_y, versine);
+    return complete(s, gap0_ + rate * s, rate, sin_y, versine);
   }
 
   // The same at a time s where the phase tau + s is known to have sine sin_end
@@ -167,10 +173,15 @@ class flight {
     return p.velocity - 2 * d + (kappa_cos * (cos_y - 1) - kappa_sin * sin_y) / k_->pi;
   }
 
-  // The flight is over by this time: xi(s) <= v s - s^2 + kappa s / pi + kappa / pi^2,
-  // whose positive root (b + sqrt(b^2 + 4 kappa / pi^2)) / 2, b = v + kappa / pi,
-  // is at most b + kappa^(1/2) / pi. The looser form needs no square root per flight.
-  Real duration_bound() const { return v_ + k_->kappa_over_pi + k_->sqrt_kappa_over_pi; }
+  // The flight is over by this time: xi(s) <= xi(0) + v s - s^2 + kappa s / pi + kappa / pi^2,
+  // whose positive root (b + sqrt(b^2 + 4 (kappa / pi^2 + xi(0)))) / 2, b = v + kappa / pi,
+  // is at most b + (kappa / pi^2 + xi(0))^(1/2). From an impact (xi(0) = 0) the root of
+  // kappa / pi^2 is a constant: no square root per flight.
+  Real duration_bound() const {
+    using std::sqrt;
+    if (gap0_ > Real(0)) return v_ + k_->kappa_over_pi + sqrt(2 * k_->kappa_over_two_pi_sq + gap0_);
+    return v_ + k_->kappa_over_pi + k_->sqrt_kappa_over_pi;
+  }
 
   // Size of the terms that make up xi(s): rounding errors in xi are relative to it.
   Real gap_scale(const Real& s) const {
@@ -183,8 +194,8 @@ class flight {
   // direct form of xi loses nothing.
   flight_point<Real> evaluate(const Real& s, const Real& sin_y, const Real& versine) const {
     const Real y = k_->two_pi * s;
-    const Real gap = s * (v_ - s) + k_->kappa_over_two_pi_sq * (cos0_ * (sin_y - y) - sin0_ * versine);
-    return complete(s, gap, gap / s, sin_y, versine);
+    const Real rise = s * (v_ - s) + k_->kappa_over_two_pi_sq * (cos0_ * (sin_y - y) - sin0_ * versine);
+    return complete(s, gap0_ + rise, rise / s, sin_y, versine);
   }
 
   flight_point<Real> complete(const Real& s, const Real& gap, const Real& rate, const Real& sin_y,
@@ -203,6 +214,7 @@ class flight {
   Real v_;
   Real sin0_;
   Real cos0_;
+  Real gap0_;
 };
 
 }  // namespace chatter

@@ -93,7 +93,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   int evaluations = 0;
 
   Real a(0);
-  Real gap_a(0);
+  Real gap_a = f.initial_gap();
+  // From an impact s = 0 is a trivial root, divided out on the first piece.
+  const bool from_impact = !(gap_a > Real(0));
   Real velocity_a = v0;
   // Piece j = 2 m + (odd ? 1 : 0) ends at first_end + m (+ the length of the second
   // piece if odd): computed, not accumulated, so long flights keep their phases.
@@ -134,7 +136,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       // xi(s_end) < 0 by the bound: the root is in (a, s_end] and, on a concave piece or
       // a convex one that starts downwards, it is the only one there. No need to look.
       if (concave) {
-        if (a == Real(0)) return solve_from_start(b, Real(b / 2));
+        if (a == Real(0) && from_impact) return solve_from_start(b, Real(b / 2));
         const Real guess = velocity_a < Real(0) ? Real(a - gap_a / velocity_a) : Real((a + b) / 2);
         return detail::solve_landing(f, a, b, false, guess, tol, evaluations);
       }
@@ -148,7 +150,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       ++evaluations;
       if (concave) {
         if (fb.gap <= Real(0)) {
-          if (a == Real(0)) return solve_from_start(b, b);
+          if (a == Real(0) && from_impact) return solve_from_start(b, b);
           const Real guess = detail::hermite_guess(a, gap_a, velocity_a, b, fb.gap, fb.velocity);
           return detail::solve_landing(f, a, b, false, guess, tol, evaluations);
         }

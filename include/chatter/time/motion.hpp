@@ -1,0 +1,171 @@
+#pragma once
+// The exact continuous motion behind an impact sequence: the gap xi, the relative
+// velocity w, the table and the ball at any time, through flights, chattering
+// tails and phases of persistent contact (dimensionless: time in periods, xi and
+// heights in units of 2 pi^2 g / Omega^2, velocities in pi g / Omega).
+//
+// simulate_events runs the event-driven motion from a state (xi0, w0) at t = 0 that
+// need not be an impact: it lands first (the first root of xi0 + flight), then
+// iterates P under an accumulation policy.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "chatter/accumulation.hpp"
+#include "chatter/impact_map.hpp"
+#include "chatter/model/departure.hpp"
+#include "chatter/model/flight.hpp"
+#include "chatter/roots/first_landing.hpp"
+
+namespace chatter {
+
+template <real_number Real>
+struct motion_sample {
+  Real t;
+  Real gap;       // xi >= 0
+  Real velocity;  // relative velocity w
+  Real table;     // table position -(kappa / 2 pi^2) sin 2 pi t
+  Real ball;      // gap + table
+};
+
+// One piece of the motion: a flight from (t0, gap0, w0), or contact (xi = w = 0).
+template <real_number Real>
+struct motion_segment {
+  Real t0;
+  Real t1;
+  bool contact;
+  Real gap0;
+  Real w0;
+};
+
+template <real_number Real>
+class motion {
+ public:
+  explicit motion(const parameters<Real>& p) : p_(p), k_(p.kappa()) {}
+
+  const std::vector<motion_segment<Real>>& segments() const { return segments_; }
+  void add(const motion_segment<Real>& s) {
+    if (s.t1 > s.t0) segments_.push_back(s);
+  }
+  // The time up to which the motion is known.
+  Real end() const { return segments_.empty() ? Real(0) : segments_.back().t1; }
+
+  // The state at time t inside segment s.
+  motion_sample<Real> at(const motion_segment<Real>& s, const Real& t) const {
+    using std::sin;
+    motion_sample<Real> out{t, Real(0), Real(0), Real(0), Real(0)};
+    out.table = -k_.kappa_over_two_pi_sq * sin(k_.two_pi * t);
+    if (!s.contact) {
+      const Real dt = t - s.t0;
+      if (dt > Real(0)) {
+        Real sn;
+        Real cs;
+        sin_cos(k_.two_pi * s.t0, sn, cs);
+        const flight_point<Real> f = flight<Real>(k_, s.w0, sn, cs, s.gap0).at(dt);
+        out.gap = f.gap > Real(0) ? f.gap : Real(0);  // rounding at the landing
+        out.velocity = f.velocity;
+      } else {
+        out.gap = s.gap0;
+        out.velocity = s.w0;
+      }
+    }
+    out.ball = out.gap + out.table;
+    return out;
+  }
+
+  // n + 1 samples evenly spaced on [0, end()] (n >= 1).
+  std::vector<motion_sample<Real>> sample(std::int64_t n) const {
+    std::vector<motion_sample<Real>> out;
+    if (segments_.empty() || n < 1) return out;
+    out.reserve(static_cast<std::size_t>(n + 1));
+    std::size_t i = 0;
+    const Real t_end = end();
+    for (std::int64_t j = 0; j <= n; ++j) {
+      const Real t = t_end * Real(j) / Real(n);
+      while (i + 1 < segments_.size() && segments_[i].t1 < t) ++i;
+      out.push_back(at(segments_[i], t));
+    }
+    return out;
+  }
+
+ private:
+  parameters<Real> p_;
+  flight_constants<Real> k_;
+  std::vector<motion_segment<Real>> segments_;
+};
+
+// What simulate_events saw: each step of P (from the first impact on) goes to the
+// observer, with the state it started from.
+template <real_number Real>
+struct simulation_counts {
+  std::int64_t impacts = 0;
+  std::int64_t accumulations = 0;
+  std::int64_t contact_phases = 0;  // rests after an accumulation or from a resting state
+  event last = event::flight;
+};
+
+// The first landing from a state (gap0 > 0, w0) at time t that is not an impact.
+template <real_number Real>
+landing<Real> first_landing_from_gap(const impact_map<Real>& map, const Real& t, const Real& gap0, const Real& w0) {
+  const flight_constants<Real> k(map.params().kappa());
+  const Real phi = reduce_phase(t);
+  const phase_set set = classify(map.phases(), phi, tolerance<Real>::phase_snap(t));
+  const departure<Real> d = depart(map.phases(), phi, set, direction::forward);
+  const flight<Real> f(k, w0, d.sin_phase, d.cos_phase, gap0);
+  return first_landing(f, d.pieces, map.tol());
+}
+
+template <real_number Real, class Observer>
+simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z, const Real& gap0, const Real& w0,
+                                        const Real& t_end, Observer&& observer) {
+  const impact_map<Real>& map = z.map();
+  const Real zero(0);
+  simulation_counts<Real> counts;
+  impact_state<Real> x{zero, w0};
+  if (gap0 > zero) {
+    const landing<Real> l = first_landing_from_gap(map, zero, gap0, w0);
+    m.add({zero, l.s, false, gap0, w0});
+    x = {l.s, l.grazing ? zero : Real(-map.params().r() * l.velocity)};
+    ++counts.impacts;
+    observer(impact_state<Real>{zero, w0}, step_result<Real>{x, l.grazing ? event::grazing : event::flight, l.s, 0});
+  } else if (w0 < zero) {
+    x = {zero, Real(-map.params().r() * w0)};  // an impact at t = 0
+    ++counts.impacts;
+  }
+  while (x.tau < t_end) {
+    const step_result<Real> s = z(x);
+    counts.last = s.what;
+    switch (s.what) {
+      case event::flight:
+      case event::grazing:
+        m.add({x.tau, s.state.tau, false, zero, x.w});
+        ++counts.impacts;
+        break;
+      case event::stick: {
+        const Real lift = s.state.tau - s.flight_time;
+        m.add({x.tau, lift, true, zero, zero});
+        m.add({lift, s.state.tau, false, zero, zero});
+        ++counts.contact_phases;
+        ++counts.impacts;
+        break;
+      }
+      case event::accumulation:
+      case event::stuck:
+        m.add({x.tau, s.state.tau, true, zero, zero});  // the chattering tail: xi ~ w^2
+        ++counts.accumulations;
+        break;
+      case event::rest:
+        m.add({x.tau, t_end, true, zero, zero});
+        ++counts.contact_phases;
+        break;
+      case event::escape:
+        break;
+    }
+    observer(x, s);
+    if (s.what == event::rest || s.what == event::escape || s.what == event::stuck) break;
+    x = s.state;
+  }
+  return counts;
+}
+
+}  // namespace chatter

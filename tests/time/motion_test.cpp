@@ -1,0 +1,79 @@
+#include "chatter/time/motion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "chatter/iterate.hpp"
+
+namespace chatter {
+namespace {
+
+TEST(Motion, TouchesTheTableExactlyAtTheImpactsAndNeverBelow) {
+  const parameters<double> p(1.8, 0.8);
+  const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
+  motion<double> m{p};
+  std::vector<double> impacts;
+  const simulation_counts<double> c =
+      simulate_events(m, z, 0.0, 1.0, 400.0, [&](const impact_state<double>&, const step_result<double>& s) {
+        if (s.what == event::flight) impacts.push_back(s.state.tau);
+      });
+  EXPECT_GT(c.impacts, 100);
+  EXPECT_GT(c.accumulations, 0);
+  EXPECT_GE(m.end(), 400.0);
+  for (const motion_segment<double>& s : m.segments()) {
+    const motion_sample<double> end = m.at(s, s.t1);
+    EXPECT_NEAR(end.gap, 0.0, 1e-12);  // every segment ends on the table
+    for (int j = 1; j < 20; ++j) {
+      const motion_sample<double> in = m.at(s, s.t0 + (s.t1 - s.t0) * j / 20);
+      EXPECT_GE(in.gap, 0.0);
+      EXPECT_DOUBLE_EQ(in.ball, in.gap + in.table);
+    }
+  }
+  // The segments tile the time axis.
+  for (std::size_t i = 1; i < m.segments().size(); ++i) {
+    EXPECT_EQ(m.segments()[i].t0, m.segments()[i - 1].t1);
+  }
+}
+
+TEST(Motion, FromAnImpactStateItFollowsTheOrbit) {
+  const parameters<double> p(1.1, 0.8);
+  const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
+  motion<double> m{p};
+  std::vector<double> seen;
+  simulate_events(m, z, 0.0, 1.0, 30.0,
+                  [&](const impact_state<double>&, const step_result<double>& s) { seen.push_back(s.state.tau); });
+  impact_state<double> x{0.0, 1.0};
+  for (double tau : seen) {
+    x = z(x).state;
+    EXPECT_EQ(x.tau, tau);
+  }
+}
+
+TEST(Motion, ADropFromAGapLandsWhereTheGapFirstCloses) {
+  // From xi0 = 0.3 at rest relative to the table: the first landing is the first
+  // zero of xi0 + flight, checked on a grid.
+  const parameters<double> p(1.4, 0.8);
+  const impact_map<double> map{p};
+  const landing<double> l = first_landing_from_gap(map, 0.0, 0.3, 0.0);
+  const flight_constants<double> k(1.4);
+  const flight<double> f(k, 0.0, 0.0, 1.0, 0.3);
+  for (int j = 0; j < 1000; ++j) EXPECT_GT(f.at(l.s * (j + 0.5) / 1000).gap, 0.0);
+  EXPECT_NEAR(f.at(l.s).gap, 0.0, 1e-14);
+  EXPECT_LT(l.velocity, 0.0);
+}
+
+TEST(Motion, RestingBallBelowOneGStaysOnTheTable) {
+  const parameters<double> p(0.6, 0.8);
+  const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
+  motion<double> m{p};
+  const simulation_counts<double> c = simulate_events(m, z, 0.0, 0.0, 10.0, [](const auto&, const auto&) {});
+  EXPECT_EQ(c.last, event::rest);
+  for (const motion_sample<double>& s : m.sample(100)) {
+    EXPECT_EQ(s.gap, 0.0);
+    EXPECT_EQ(s.velocity, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace chatter
