@@ -171,3 +171,29 @@ TEST(Accumulation, NoPolicyProducesNaNOrHangs) {
 
 }  // namespace
 }  // namespace chatter
+
+namespace chatter {
+namespace {
+
+TEST(Accumulation, RepeatedChatteringIsExactlyPeriodic) {
+  // Above kappa_hat the detachment trajectory returns to chattering after a while;
+  // each return starts from the same (tau_D, 0), so the motion is periodic with an
+  // integer period (the paper's section 1). Iterated on the reduced phase this holds
+  // bit for bit: every accumulation point has the same phase.
+  for (double kappa : {1.3, 1.4, 1.8}) {
+    const zeno_map<double> z{impact_map<double>{parameters<double>(kappa, 0.8)}, zeno_policy::resolve};
+    std::vector<double> tau_inf;
+    iterate_periodic<double>(z, {0.0, 0.0}, 200000, [&](std::int64_t, const step_result<double>& s) {
+      if (s.what == event::accumulation) tau_inf.push_back(s.state.tau);
+    });
+    ASSERT_GE(tau_inf.size(), 3U) << kappa;
+    const double period = tau_inf[1] - tau_inf[0];
+    EXPECT_NEAR(period, std::round(period), 1e-9) << kappa;
+    for (std::size_t i = 2; i < tau_inf.size(); ++i) {
+      EXPECT_NEAR(tau_inf[i] - tau_inf[i - 1], period, 1e-9) << kappa << " episode " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace chatter

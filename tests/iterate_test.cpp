@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace chatter {
@@ -42,6 +43,25 @@ TEST(Iterate, EndsWhenTheBallComesToRest) {
   const orbit_end<double> end = iterate<double>(forward_map<double>{map}, {0.3, 0.0}, 1000);
   EXPECT_EQ(end.steps, 0);
   EXPECT_EQ(end.last, event::rest);
+}
+
+TEST(Iterate, PeriodicIterationKeepsThePhaseResolution) {
+  // From tau = 10^6 + 0.25 (exact in double) the absolute phase has ulp 1.2e-10; on the
+  // reduced phase the orbit is the one from 0.25 shifted by 10^6 periods, to the
+  // rounding of that final addition.
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  std::vector<double> near_zero, far;
+  iterate_periodic<double>(forward_map<double>{map}, {0.25, 1.0}, 30,
+                           [&](std::int64_t, const step_result<double>& r) { near_zero.push_back(r.state.tau); });
+  const orbit_end<double> end = iterate_periodic<double>(
+      forward_map<double>{map}, {1e6 + 0.25, 1.0}, 30,
+      [&](std::int64_t, const step_result<double>& r) { far.push_back(r.state.tau - 1e6); });
+  ASSERT_EQ(far.size(), near_zero.size());
+  for (std::size_t i = 0; i < far.size(); ++i) EXPECT_NEAR(far[i], near_zero[i], 2e-10);
+  EXPECT_EQ(end.steps, 30);
+  // Plain iteration from there drifts off within these 30 chaotic impacts.
+  const orbit_end<double> plain = iterate<double>(forward_map<double>{map}, {1e6 + 0.25, 1.0}, 30);
+  EXPECT_GT(std::abs(plain.state.tau - end.state.tau), 1e-6);
 }
 
 TEST(Iterate, ObserverCanStopTheOrbit) {

@@ -8,6 +8,7 @@
 #include "chatter/error.hpp"
 #include "map_command.hpp"
 #include "orbit_command.hpp"
+#include "simulate_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace chatter::cli;
@@ -19,11 +20,15 @@ int main(int argc, char** argv) {
   setup_map(*app.add_subcommand("map", "One step of the impact map P (or P^-1) for states read from stdin"), map);
   orbit_options orbit;
   setup_orbit(*app.add_subcommand("orbit", "The impact sequence from one state"), orbit);
+  simulate_options simulate;
+  setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
+                 simulate);
 
   try {
     app.parse(argc, argv);
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout);
+    if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

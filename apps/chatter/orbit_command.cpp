@@ -37,7 +37,7 @@ void run_orbit(const orbit_options& o, std::ostream& out) {
     const zeno_map<Real> forward(map, zeno_policy_named(o.zeno));
     auto step = [&](const impact_state<Real>& x) { return o.inverse ? map.backward(x) : forward(x); };
     if (o.summary) {
-      const orbit_end<Real> end = iterate<Real>(step, x0, o.impacts);
+      const orbit_end<Real> end = iterate_periodic<Real>(step, x0, o.impacts, [](std::int64_t, const step_result<Real>&) {});
       out << fmt::format("impacts={} tau={} w={} event={}\n", end.steps, format_real(end.state.tau),
                          format_real(end.state.w), to_string(end.last));
       return;
@@ -45,7 +45,7 @@ void run_orbit(const orbit_options& o, std::ostream& out) {
     fmt::memory_buffer buffer;
     fmt::format_to(std::back_inserter(buffer), "n,tau,w,flight_time,event,tail_impacts\n0,{},{},0,start,0\n",
                    format_real(x0.tau), format_real(x0.w));
-    iterate<Real>(step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
+    iterate_periodic<Real>(step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
       fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{}\n", n, format_real(r.state.tau),
                      format_real(r.state.w), format_real(r.flight_time), to_string(r.what), r.tail_impacts);
       if (buffer.size() > (1U << 20)) {

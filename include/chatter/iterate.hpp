@@ -67,6 +67,43 @@ orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x, std::int64_
   return iterate(map, x, steps, [](std::int64_t, const step_result<Real>&) {});
 }
 
+// The same, using that the maps are 1-periodic in the phase: P(tau + 1, w) = P(tau, w) + (1, 0).
+// The map is applied to the reduced phase tau - floor(tau) (exact) and the whole
+// periods are counted apart, so the phase keeps full resolution however long the
+// orbit (an absolute phase near 10^4 keeps only 12 digits after the point) and an
+// orbit from (tau_D + n, 0) is the same for every n, as in the exact dynamics. The
+// observer and the result see absolute phases, periods + reduced phase.
+template <real_number Real, class Map, class Observer>
+  requires discrete_map<Map, Real>
+orbit_end<Real> iterate_periodic(const Map& map, const impact_state<Real>& start, std::int64_t steps,
+                                 Observer&& observer) {
+  using std::floor;
+  Real periods = floor(start.tau);
+  impact_state<Real> x{start.tau - periods, start.w};
+  auto absolute = [&](const impact_state<Real>& y) { return impact_state<Real>{periods + y.tau, y.w}; };
+  event last = event::flight;
+  for (std::int64_t n = 1; n <= steps; ++n) {
+    step_result<Real> r = map(x);
+    last = r.what;
+    if (r.what == event::rest || r.what == event::escape) return {absolute(x), n - 1, last};
+    x = r.state;
+    const Real whole = floor(x.tau);
+    periods += whole;
+    x.tau -= whole;
+    r.state = absolute(x);
+    if (r.what == event::stuck) {
+      observer(n, r);
+      return {r.state, n, last};
+    }
+    if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
+      if (!observer(n, r)) return {r.state, n, last};
+    } else {
+      observer(n, r);
+    }
+  }
+  return {absolute(x), steps, last};
+}
+
 // P^k(x) for k >= 0 and P^-k(x) for k < 0.
 template <real_number Real>
 impact_state<Real> power(const impact_map<Real>& map, const impact_state<Real>& x, std::int64_t k) {

@@ -43,11 +43,10 @@ TEST(Motion, FromAnImpactStateItFollowsTheOrbit) {
   std::vector<double> seen;
   simulate_events(m, z, 0.0, 1.0, 30.0,
                   [&](const impact_state<double>&, const step_result<double>& s) { seen.push_back(s.state.tau); });
-  impact_state<double> x{0.0, 1.0};
-  for (double tau : seen) {
-    x = z(x).state;
-    EXPECT_EQ(x.tau, tau);
-  }
+  std::vector<double> orbit;
+  iterate_periodic<double>(z, {0.0, 1.0}, static_cast<std::int64_t>(seen.size()),
+                           [&](std::int64_t, const step_result<double>& s) { orbit.push_back(s.state.tau); });
+  EXPECT_EQ(orbit, seen);
 }
 
 TEST(Motion, ADropFromAGapLandsWhereTheGapFirstCloses) {
@@ -69,7 +68,7 @@ TEST(Motion, RestingBallBelowOneGStaysOnTheTable) {
   motion<double> m{p};
   const simulation_counts<double> c = simulate_events(m, z, 0.0, 0.0, 10.0, [](const auto&, const auto&) {});
   EXPECT_EQ(c.last, event::rest);
-  for (const motion_sample<double>& s : m.sample(100)) {
+  for (const motion_sample<double>& s : m.sample(100, 10.0)) {
     EXPECT_EQ(s.gap, 0.0);
     EXPECT_EQ(s.velocity, 0.0);
   }

@@ -73,13 +73,13 @@ class motion {
     return out;
   }
 
-  // n + 1 samples evenly spaced on [0, end()] (n >= 1).
-  std::vector<motion_sample<Real>> sample(std::int64_t n) const {
+  // n + 1 samples evenly spaced on [0, min(until, end())] (n >= 1).
+  std::vector<motion_sample<Real>> sample(std::int64_t n, const Real& until) const {
     std::vector<motion_sample<Real>> out;
     if (segments_.empty() || n < 1) return out;
     out.reserve(static_cast<std::size_t>(n + 1));
     std::size_t i = 0;
-    const Real t_end = end();
+    const Real t_end = until < end() ? until : end();
     for (std::int64_t j = 0; j <= n; ++j) {
       const Real t = t_end * Real(j) / Real(n);
       while (i + 1 < segments_.size() && segments_[i].t1 < t) ++i;
@@ -118,10 +118,15 @@ landing<Real> first_landing_from_gap(const impact_map<Real>& map, const Real& t,
 template <real_number Real, class Observer>
 simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z, const Real& gap0, const Real& w0,
                                         const Real& t_end, Observer&& observer) {
+  using std::floor;
   const impact_map<Real>& map = z.map();
   const Real zero(0);
   simulation_counts<Real> counts;
   impact_state<Real> x{zero, w0};
+  // The map runs on the reduced phase, the whole periods counted apart (as in
+  // iterate_periodic): every lift-off from (tau_D, 0) then starts the same flight.
+  Real periods(0);
+  auto at = [&](const Real& phase) { return Real(periods + phase); };
   if (gap0 > zero) {
     const landing<Real> l = first_landing_from_gap(map, zero, gap0, w0);
     m.add({zero, l.s, false, gap0, w0});
@@ -132,38 +137,49 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
     x = {zero, Real(-map.params().r() * w0)};  // an impact at t = 0
     ++counts.impacts;
   }
-  while (x.tau < t_end) {
-    const step_result<Real> s = z(x);
+  {
+    const Real whole = floor(x.tau);
+    periods += whole;
+    x.tau -= whole;
+  }
+  while (at(x.tau) < t_end) {
+    step_result<Real> s = z(x);
     counts.last = s.what;
+    const Real start = at(x.tau);
+    const Real end = at(s.state.tau);
     switch (s.what) {
       case event::flight:
       case event::grazing:
-        m.add({x.tau, s.state.tau, false, zero, x.w});
+        m.add({start, end, false, zero, x.w});
         ++counts.impacts;
         break;
       case event::stick: {
-        const Real lift = s.state.tau - s.flight_time;
-        m.add({x.tau, lift, true, zero, zero});
-        m.add({lift, s.state.tau, false, zero, zero});
+        const Real lift = at(s.state.tau - s.flight_time);
+        m.add({start, lift, true, zero, zero});
+        m.add({lift, end, false, zero, zero});
         ++counts.contact_phases;
         ++counts.impacts;
         break;
       }
       case event::accumulation:
       case event::stuck:
-        m.add({x.tau, s.state.tau, true, zero, zero});  // the chattering tail: xi ~ w^2
+        m.add({start, end, true, zero, zero});  // the chattering tail: xi ~ w^2
         ++counts.accumulations;
         break;
       case event::rest:
-        m.add({x.tau, t_end, true, zero, zero});
+        m.add({start, t_end, true, zero, zero});
         ++counts.contact_phases;
         break;
       case event::escape:
         break;
     }
-    observer(x, s);
+    const impact_state<Real> from{start, x.w};
+    const Real whole = floor(s.state.tau);
+    x = {s.state.tau - whole, s.state.w};
+    periods += whole;
+    s.state.tau = end;
+    observer(from, s);
     if (s.what == event::rest || s.what == event::escape || s.what == event::stuck) break;
-    x = s.state;
   }
   return counts;
 }

@@ -1,0 +1,178 @@
+#include "simulate_command.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <ostream>
+
+#include "cli_support.hpp"
+#include "output_file.hpp"
+
+namespace chatter::cli {
+
+void setup_simulate(CLI::App& app, simulate_options& o) {
+  app.add_option("--method", o.method, "event: exact event-driven motion; moreau: Moreau's time-stepping")
+      ->check(CLI::IsMember({"event", "moreau"}))
+      ->capture_default_str();
+  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
+  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  app.add_option("--h", o.h, "Time step of --method moreau, in excitation periods (> 0)")->capture_default_str();
+  app.add_option("--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
+  app.add_option("--x0", o.x0, "Initial gap xi at t = 0 (>= 0, dimensionless)")->capture_default_str();
+  app.add_option("--v0", o.v0, "Initial relative velocity w at t = 0 (dimensionless)")->capture_default_str();
+  app.add_option("--zeno", o.zeno, "Accumulation points of --method event: resolve, stall or underflow")
+      ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
+      ->capture_default_str();
+  app.add_option("--samples", o.samples, "Samples of the time series (>= 1)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--out", o.out, "Write the time series here (CSV) instead of to standard output");
+  app.add_option("--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
+  app.add_flag("--summary", o.summary, "Write one line of counts to standard output and nothing else");
+  app.add_option("--g", o.g, "Gravity [m/s^2]: adds dimensional columns (needs --omega)");
+  app.add_option("--omega", o.omega, "Excitation frequency Omega [rad/s] (needs --g)");
+  app.footer(
+      "Time series columns: t (periods), gap xi, velocity w, table, ball (ball = gap + table), dimensionless;\n"
+      "with --g and --omega also t_s, gap_m, velocity_m_s, table_m, ball_m (A = kappa g / Omega^2).\n"
+      "Impacts columns: n, tau (impact phase, absolute), w (post-impact velocity), event, detail (tail impacts of\n"
+      "an accumulation; steps of a Moreau contact phase). Output files appear only when complete.");
+}
+
+namespace {
+
+double positive(std::string_view option, const std::string& text) {
+  const double x = parse_option<double>(option, text);
+  if (!(x > 0)) throw error(std::string(option) + " '" + text + "': must be > 0");
+  return x;
+}
+
+struct units {
+  bool dimensional = false;
+  double time = 1, length = 1, velocity = 1;  // factors from dimensionless to SI
+};
+
+units parse_units(const simulate_options& o) {
+  units u;
+  if (o.g.empty() != o.omega.empty()) throw error("--g and --omega go together: give both or neither");
+  if (o.g.empty()) return u;
+  const double g = positive("--g", o.g);
+  const double omega = positive("--omega", o.omega);
+  u.dimensional = true;
+  u.time = 2 * M_PI / omega;
+  u.length = 2 * M_PI * M_PI * g / (omega * omega);
+  u.velocity = M_PI * g / omega;
+  return u;
+}
+
+void write_header(std::string& text, const units& u) {
+  text += "t,gap,velocity,table,ball";
+  if (u.dimensional) text += ",t_s,gap_m,velocity_m_s,table_m,ball_m";
+  text += '\n';
+}
+
+void write_sample(std::string& text, const units& u, double t, double gap, double velocity, double table) {
+  text += fmt::format("{},{},{},{},{}", format_real(t), format_real(gap), format_real(velocity), format_real(table),
+                      format_real(gap + table));
+  if (u.dimensional) {
+    text += fmt::format(",{},{},{},{},{}", format_real(t * u.time), format_real(gap * u.length),
+                        format_real(velocity * u.velocity), format_real(table * u.length),
+                        format_real((gap + table) * u.length));
+  }
+  text += '\n';
+}
+
+struct result {
+  std::string series;
+  std::string impacts = "n,tau,w,event,detail\n";
+  std::string summary;
+};
+
+result simulate_event(const simulate_options& o, const parameters<double>& p, double t_end, double x0, double v0,
+                      const units& u) {
+  result out;
+  const zeno_map<double> z{impact_map<double>{p}, zeno_policy_named(o.zeno)};
+  motion<double> m{p};
+  std::int64_t n = 0;
+  const simulation_counts<double> c =
+      simulate_events(m, z, x0, v0, t_end, [&](const impact_state<double>&, const step_result<double>& s) {
+        ++n;
+        out.impacts += fmt::format("{},{},{},{},{}\n", n, format_real(s.state.tau), format_real(s.state.w),
+                                   to_string(s.what), s.tail_impacts);
+      });
+  write_header(out.series, u);
+  for (const motion_sample<double>& s : m.sample(o.samples, t_end)) {
+    write_sample(out.series, u, s.t, s.gap, s.velocity, s.table);
+  }
+  out.summary = fmt::format("steps={} impacts={} contact_phases={} accumulations={} last={}\n", n, c.impacts,
+                            c.contact_phases, c.accumulations, to_string(c.last));
+  return out;
+}
+
+result simulate_moreau(const simulate_options& o, const parameters<double>& p, double t_end, double x0, double v0,
+                       const units& u) {
+  result out;
+  const double h = positive("--h", o.h);
+  const double steps_wanted = std::ceil(t_end / h);
+  if (steps_wanted > 1e11) {
+    throw error("--t-end / --h = " + format_real(steps_wanted) + " steps: more than the limit of 1e11");
+  }
+  const auto steps = static_cast<std::int64_t>(steps_wanted);
+  const moreau_scheme<double> scheme(p, h);
+  moreau_bookkeeping<double> book;
+  const std::int64_t stride = std::max<std::int64_t>(1, steps / o.samples);
+  write_header(out.series, u);
+  write_sample(out.series, u, 0.0, x0, v0, -p.kappa() / (2 * M_PI * M_PI) * 0.0);
+  std::int64_t row = 0;
+  std::int64_t contact_start = 0;
+  std::int64_t previous_run = 0;
+  scheme.run({0, x0, v0}, steps, [&](const moreau_state<double>& s) {
+    const bool impact = book.record(s);
+    if (impact) {
+      out.impacts += fmt::format("{},{},{},impact,1\n", ++row, format_real(scheme.time(s.k)), format_real(s.velocity));
+      contact_start = s.k;
+    }
+    if (book.run == 0 && previous_run >= 2) {
+      out.impacts += fmt::format("{},{},0,contact,{}\n", ++row, format_real(scheme.time(contact_start)), previous_run);
+    }
+    previous_run = book.run;
+    if (s.k % stride == 0) {
+      const double t = scheme.time(s.k);
+      write_sample(out.series, u, t, s.gap, s.velocity, -p.kappa() / (2 * M_PI * M_PI) * std::sin(2 * M_PI * t));
+    }
+  });
+  out.summary = fmt::format("steps={} impacts={} contact_phases={}\n", steps, book.impacts, book.contact_phases);
+  return out;
+}
+
+}  // namespace
+
+void run_simulate(const simulate_options& o, std::ostream& out) {
+  const parameters<double> p = parse_parameters<double>(o.kappa, o.r);
+  const double t_end = positive("--t-end", o.t_end);
+  const double x0 = parse_option<double>("--x0", o.x0);
+  if (x0 < 0) throw error("--x0 '" + o.x0 + "': the initial gap must be >= 0");
+  const double v0 = parse_option<double>("--v0", o.v0);
+  const units u = parse_units(o);
+  if (o.method == "moreau") positive("--h", o.h);
+  // Open the files first: an unwritable path fails before any work.
+  std::unique_ptr<output_file> series_file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
+  std::unique_ptr<output_file> impacts_file =
+      o.impacts.empty() ? nullptr : std::make_unique<output_file>(o.impacts);
+  const result r = o.method == "moreau" ? simulate_moreau(o, p, t_end, x0, v0, u) : simulate_event(o, p, t_end, x0, v0, u);
+  if (series_file) {
+    series_file->stream() << r.series;
+    series_file->commit();
+  }
+  if (impacts_file) {
+    impacts_file->stream() << r.impacts;
+    impacts_file->commit();
+  }
+  if (o.summary) {
+    out << r.summary;
+  } else if (!series_file) {
+    out << r.series;
+  }
+}
+
+}  // namespace chatter::cli

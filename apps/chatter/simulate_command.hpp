@@ -1,0 +1,31 @@
+#pragma once
+// chatter simulate: the motion in time, exact (event-driven) or by Moreau's time-stepping.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace chatter::cli {
+
+struct simulate_options {
+  std::string method = "event";
+  std::string kappa;
+  std::string r;
+  std::string h = "1e-4";
+  std::string t_end;
+  std::string x0 = "0";
+  std::string v0 = "0";
+  std::string zeno = "resolve";
+  std::int64_t samples = 2000;
+  std::string out;
+  std::string impacts;
+  bool summary = false;
+  std::string g;      // dimensional output: gravity [m/s^2]
+  std::string omega;  // and excitation frequency [rad/s]
+};
+
+void setup_simulate(CLI::App& app, simulate_options& options);
+void run_simulate(const simulate_options& options, std::ostream& out);
+
+}  // namespace chatter::cli
