@@ -141,6 +141,9 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
       write_sample(out.series, u, t, s.gap, s.velocity, -p.kappa() / (2 * M_PI * M_PI) * std::sin(2 * M_PI * t));
     }
   });
+  if (book.run >= 2) {  // a contact phase still going at the end
+    out.impacts += fmt::format("{},{},0,contact,{}\n", ++row, format_real(scheme.time(contact_start)), book.run);
+  }
   out.summary = fmt::format("steps={} impacts={} contact_phases={}\n", steps, book.impacts, book.contact_phases);
   return out;
 }
