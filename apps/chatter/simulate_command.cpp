@@ -15,8 +15,9 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   app.add_option("--method", o.method, "event: exact event-driven motion; moreau: Moreau's time-stepping")
       ->check(CLI::IsMember({"event", "moreau"}))
       ->capture_default_str();
-  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
+  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0), or give --amplitude");
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  app.add_option("--amplitude", o.amplitude, "Table amplitude A [m] with --g and --omega: kappa = A Omega^2 / g");
   app.add_option("--h", o.h, "Time step of --method moreau, in excitation periods (> 0)")->capture_default_str();
   app.add_option("--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
   app.add_option("--x0", o.x0, "Initial gap xi at t = 0 (>= 0, dimensionless)")->capture_default_str();
@@ -148,10 +149,24 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
   return out;
 }
 
+// kappa from --kappa, or from --amplitude with --g and --omega (exactly one of the two ways).
+std::string kappa_text(const simulate_options& o) {
+  if (o.amplitude.empty()) {
+    if (o.kappa.empty()) throw error("--kappa is required (or --amplitude with --g and --omega)");
+    return o.kappa;
+  }
+  if (!o.kappa.empty()) throw error("--kappa and --amplitude exclude each other: kappa = A Omega^2 / g");
+  if (o.g.empty() || o.omega.empty()) throw error("--amplitude needs --g and --omega");
+  const double a = parse_option<double>("--amplitude", o.amplitude);
+  if (!(a >= 0)) throw error("--amplitude '" + o.amplitude + "': must be >= 0");
+  const double omega = positive("--omega", o.omega);
+  return format_real(a * omega * omega / positive("--g", o.g));
+}
+
 }  // namespace
 
 void run_simulate(const simulate_options& o, std::ostream& out) {
-  const parameters<double> p = parse_parameters<double>(o.kappa, o.r);
+  const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
   const double t_end = positive("--t-end", o.t_end);
   const double x0 = parse_option<double>("--x0", o.x0);
   if (x0 < 0) throw error("--x0 '" + o.x0 + "': the initial gap must be >= 0");

@@ -23,6 +23,7 @@ struct simulate_options {
   bool summary = false;
   std::string g;      // dimensional output: gravity [m/s^2]
   std::string omega;  // and excitation frequency [rad/s]
+  std::string amplitude;  // table amplitude A [m]: with --g and --omega, instead of --kappa
 };
 
 void setup_simulate(CLI::App& app, simulate_options& options);

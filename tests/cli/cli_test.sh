@@ -114,6 +114,12 @@ n_con=$(grep -c ',contact,' "$tmp/mi.csv")
 [ "$s1" = "steps=10000 impacts=$n_imp contact_phases=$n_con" ] && pass || fail "moreau summary: $s1 vs $n_imp $n_con"
 "$chatter" simulate --kappa 1.4 --r 0.8 --t-end 2 --samples 4 --g 9.81 --omega 50 | head -1 | grep -q 't_s,gap_m,velocity_m_s,table_m,ball_m' && pass || fail "dimensional columns"
 
+expect_error "simulate kappa and amplitude" "" simulate --kappa 1.4 --amplitude 0.01 --g 9.81 --omega 50 --r 0.8 --t-end 5
+expect_error "simulate amplitude without omega" "" simulate --amplitude 0.01 --g 9.81 --r 0.8 --t-end 5
+a1=$("$chatter" simulate --amplitude 0.0054936 --g 9.81 --omega 50 --r 0.8 --t-end 30 --summary)
+a2=$("$chatter" simulate --kappa 1.4 --r 0.8 --t-end 30 --summary)
+[ "$a1" = "$a2" ] && pass || fail "amplitude 0.0054936 m at 50 rad/s is kappa 1.4: $a1 / $a2"
+
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 

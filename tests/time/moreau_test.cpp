@@ -89,6 +89,25 @@ TEST(Moreau, PenetrationIsOfOrderH) {
   EXPECT_GT(lowest, -fastest * h);          // ... by less than one step at the largest speed
 }
 
+TEST(Moreau, AnImpactStepRemovesExactlyTheNewtonShareOfKineticEnergy) {
+  // At a step whose impulse follows a flight step, the one-contact LCP gives
+  // w_k+1 = -r w_k: the kinetic energy w^2 / 2 drops by the factor r^2 exactly.
+  const double r = 0.8;
+  const moreau_scheme<double> scheme(parameters<double>(1.4, r), 1e-4);
+  moreau_bookkeeping<double> book;
+  double before = 0;
+  int impacts = 0;
+  scheme.run({0, 0.3, 0.0}, 500000, [&](const moreau_state<double>& s) {
+    if (book.record(s) && before < -1e-3) {
+      EXPECT_DOUBLE_EQ(s.velocity, -r * before);
+      EXPECT_NEAR(s.velocity * s.velocity, r * r * before * before, 1e-15);
+      ++impacts;
+    }
+    before = s.velocity;
+  });
+  EXPECT_GT(impacts, 50);
+}
+
 TEST(Moreau, BallOnATableBelowOneGStaysInOneContactPhase) {
   const moreau_scheme<double> scheme(parameters<double>(0.7, 0.8), 1e-3);
   moreau_bookkeeping<double> book;
