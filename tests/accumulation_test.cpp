@@ -197,3 +197,41 @@ TEST(Accumulation, RepeatedChatteringIsExactlyPeriodic) {
 
 }  // namespace
 }  // namespace chatter
+
+namespace chatter {
+namespace {
+
+TEST(Accumulation, ChatteringThatWouldReachTheDetachmentDoesNotStick) {
+  // Just before tau_D, c ~ c' d is small: a chattering sequence from d = 1e-3 before
+  // D with w = 1e-5 would need about w / (c (1 - r)) ~ 8e-3 > d to accumulate, so it
+  // lifts off still bouncing. resolve must follow it impact by impact (no
+  // accumulation, no stick) through D; the exact (quad) map agrees.
+  const double kappa = 1.4, r = 0.8;
+  const zeno_map<double> z{impact_map<double>{parameters<double>(kappa, r)}, zeno_policy::resolve};
+  const double tau_d = z.map().phases().tau_d;
+  const impact_state<double> start{tau_d - 1e-3, 1e-5};
+  bool passed_detachment = false;
+  iterate_periodic<double>(z, start, 400, [&](std::int64_t, const step_result<double>& s) {
+    if (passed_detachment) return false;
+    EXPECT_NE(s.what, event::accumulation);
+    EXPECT_NE(s.what, event::stick);
+    passed_detachment = s.state.tau > tau_d;
+    return true;
+  });
+  EXPECT_TRUE(passed_detachment);
+  // The exact map in quad: bouncing all the way past tau_D, velocities nowhere near zero.
+  const impact_map<quad> exact{parameters<quad>(quad(kappa), quad(r))};
+  impact_state<quad> x{quad(start.tau), quad(start.w)};
+  const quad d(tau_d);
+  int n = 0;
+  for (; n < 400 && x.tau <= d; ++n) {
+    const step_result<quad> s = exact.forward(x);
+    ASSERT_EQ(s.what, event::flight);
+    EXPECT_GT(s.state.w, quad(1e-9));
+    x = s.state;
+  }
+  EXPECT_GT(x.tau, d);
+}
+
+}  // namespace
+}  // namespace chatter
