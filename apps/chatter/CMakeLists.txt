@@ -1,11 +1,13 @@
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(chatter_cli
   main.cpp
+  bifurcation_command.cpp
   cli_support.cpp
   map_command.cpp
   orbit_command.cpp
   output_file.cpp
   simulate_command.cpp)
 set_target_properties(chatter_cli PROPERTIES OUTPUT_NAME chatter)
-target_link_libraries(chatter_cli PRIVATE chatter::chatter CLI11::CLI11 fmt::fmt chatter_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(chatter_cli PRIVATE chatter::chatter CLI11::CLI11 fmt::fmt Threads::Threads chatter_warnings)
 install(TARGETS chatter_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

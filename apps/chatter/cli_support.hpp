@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "chatter/chatter.hpp"
+#include "chatter/sweep/grid.hpp"
 
 namespace chatter::cli {
 
@@ -44,16 +45,34 @@ Real parse_option(std::string_view option, std::string_view text) {
   }
 }
 
-// (kappa, r) from their option texts, each checked against its rule.
+// A grid A:B:N for --kappa, with the option in the message.
+template <real_number Real>
+linear_grid<Real> parse_option_grid(std::string_view text) {
+  try {
+    return parse_grid<Real>(text);
+  } catch (const error& e) {
+    throw error(std::string("--kappa: ") + e.what());
+  }
+}
+
+// kappa and r from their option texts, each checked against its rule.
+template <real_number Real>
+Real parse_kappa(const std::string& text) {
+  const Real kappa = parse_option<Real>("--kappa", text);
+  if (!parameters<Real>::valid_kappa(kappa)) throw error("--kappa '" + text + "': " + parameters<Real>::kappa_rule);
+  return kappa;
+}
+
+template <real_number Real>
+Real parse_r(const std::string& text) {
+  const Real r = parse_option<Real>("--r", text);
+  if (!parameters<Real>::valid_r(r)) throw error("--r '" + text + "': " + parameters<Real>::r_rule);
+  return r;
+}
+
 template <real_number Real>
 parameters<Real> parse_parameters(const std::string& kappa_text, const std::string& r_text) {
-  const Real kappa = parse_option<Real>("--kappa", kappa_text);
-  if (!parameters<Real>::valid_kappa(kappa)) {
-    throw error("--kappa '" + kappa_text + "': " + parameters<Real>::kappa_rule);
-  }
-  const Real r = parse_option<Real>("--r", r_text);
-  if (!parameters<Real>::valid_r(r)) throw error("--r '" + r_text + "': " + parameters<Real>::r_rule);
-  return parameters<Real>(kappa, r);
+  return parameters<Real>(parse_kappa<Real>(kappa_text), parse_r<Real>(r_text));
 }
 
 // A velocity: finite and >= 0.

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "chatter/error.hpp"
+#include "bifurcation_command.hpp"
 #include "map_command.hpp"
 #include "orbit_command.hpp"
 #include "simulate_command.hpp"
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   setup_map(*app.add_subcommand("map", "One step of the impact map P (or P^-1) for states read from stdin"), map);
   orbit_options orbit;
   setup_orbit(*app.add_subcommand("orbit", "The impact sequence from one state"), orbit);
+  bifurcation_options bifurcation;
+  setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"), bifurcation);
   simulate_options simulate;
   setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
                  simulate);
@@ -29,6 +32,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout);
+    if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,85 @@
+#include "bifurcation_command.hpp"
+
+#include <fmt/format.h>
+
+#include <memory>
+#include <ostream>
+
+#include "chatter/analysis/brute_force.hpp"
+#include "cli_support.hpp"
+#include "output_file.hpp"
+#include "progress.hpp"
+
+namespace chatter::cli {
+
+void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
+  app.add_option("--kappa", o.kappa, "Grid A:B:N of N values of kappa from A to B")->required();
+  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  app.add_option("--transient", o.transient, "Impacts discarded first (>= 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--record", o.record, "Impacts recorded after the transient (>= 1)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--ics", o.ics, "Initial conditions per kappa (>= 1): tau0 in [0, 1), w0 in [0, 5), from --seed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--zeno", o.zeno, "Accumulation points: resolve, stall (the paper's pure map) or underflow")
+      ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
+      ->capture_default_str();
+  add_precision_option(app, o.precision);
+  app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("--seed", o.seed, "Seed of the initial conditions")->capture_default_str();
+  app.add_option("--out", o.out, "Write the CSV here instead of to standard output");
+  app.footer(
+      "Writes CSV 'kappa,ic,n,flight_time,phase,w,event': for each kappa and initial condition the recorded\n"
+      "impacts n = 1..record after the transient (phase = tau mod 1). An orbit that ends early (stuck under\n"
+      "--zeno stall, or resting) repeats its last state with flight time 0.");
+}
+
+void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
+  with_precision(o.precision, [&]<class Real>() {
+    brute_force_settings<Real> s{parse_option_grid<Real>(o.kappa), parse_r<Real>(o.r)};
+    if (!parameters<Real>::valid_kappa(s.kappa.first)) {
+      throw error("--kappa '" + o.kappa + "': " + parameters<Real>::kappa_rule);
+    }
+    s.transient = o.transient;
+    s.record = o.record;
+    s.initial_conditions = o.ics;
+    s.zeno = zeno_policy_named(o.zeno);
+    s.seed = o.seed;
+    const double points = static_cast<double>(s.kappa.n) * static_cast<double>(s.initial_conditions) *
+                          static_cast<double>(s.record);
+    if (points > 2e8) {
+      throw error(fmt::format("{} kappa x {} initial conditions x {} records = {:.3g} points: more than the limit "
+                              "of 2e8 (about 10 GB in memory)",
+                              s.kappa.n, s.initial_conditions, s.record, points));
+    }
+    std::unique_ptr<output_file> file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
+    progress_bar bar("bifurcation");
+    const brute_force_diagram<Real> d =
+        brute_force(s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+    std::ostream& sink = file ? file->stream() : out;
+    fmt::memory_buffer buffer;
+    fmt::format_to(std::back_inserter(buffer), "kappa,ic,n,flight_time,phase,w,event\n");
+    for (std::int64_t k = 0; k < s.kappa.n; ++k) {
+      const std::string kappa = format_real(s.kappa[k]);
+      for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
+        for (std::int64_t n = 0; n < s.record; ++n) {
+          const diagram_point<Real>& p = d.at(k, ic, n);
+          fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{}\n", kappa, ic, n + 1,
+                         format_real(p.flight_time), format_real(p.phase), format_real(p.w), to_string(p.what));
+        }
+      }
+      if (buffer.size() > (1U << 20)) {
+        sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        buffer.clear();
+      }
+    }
+    sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (file) file->commit();
+  });
+}
+
+}  // namespace chatter::cli

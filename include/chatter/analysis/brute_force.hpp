@@ -1,0 +1,97 @@
+#pragma once
+// Brute-force bifurcation diagrams (paper, section 4): for each kappa of a grid and
+// each of M initial conditions, iterate P (under an accumulation policy) through a
+// transient, then record the next impacts: flight time, phase mod 1, velocity.
+//
+// Initial conditions are drawn from the seed alone: tau0 in [0, 1), w0 in [0, w0_max),
+// the same M for every kappa. The period-1 orbit with flight time n has
+// w* = 2 r n / (1 + r) (about 0.9 n at r = 0.8), so w0_max = 5 reaches the five
+// integer-flight stripes of the paper's figures, where w0 = 1 would find only n = 1.
+#include <cstdint>
+#include <vector>
+
+#include "chatter/accumulation.hpp"
+#include "chatter/iterate.hpp"
+#include "chatter/model/parameters.hpp"
+#include "chatter/sweep/grid.hpp"
+#include "chatter/sweep/parallel.hpp"
+
+namespace chatter {
+
+template <real_number Real>
+struct brute_force_settings {
+  linear_grid<Real> kappa;
+  Real r;
+  std::int64_t transient = 1000;
+  std::int64_t record = 10;
+  std::int64_t initial_conditions = 10;
+  zeno_policy zeno = zeno_policy::resolve;
+  std::uint64_t seed = 1;
+  double w0_max = 5.0;
+};
+
+template <real_number Real>
+struct diagram_point {
+  Real flight_time;
+  Real phase;  // tau mod 1 of the impact
+  Real w;
+  event what;
+};
+
+template <real_number Real>
+struct brute_force_diagram {
+  brute_force_settings<Real> settings;
+  // Trajectory t = kappa index * M + ic owns points [t * record, (t + 1) * record).
+  std::vector<diagram_point<Real>> points;
+
+  const diagram_point<Real>& at(std::int64_t k, std::int64_t ic, std::int64_t n) const {
+    return points[static_cast<std::size_t>((k * settings.initial_conditions + ic) * settings.record + n)];
+  }
+};
+
+template <real_number Real>
+impact_state<Real> brute_force_initial_condition(const brute_force_settings<Real>& s, std::int64_t ic) {
+  const auto i = static_cast<std::uint64_t>(ic);
+  return {Real(uniform01(s.seed, i, 0, 0)), Real(s.w0_max * uniform01(s.seed, i, 1, 0))};
+}
+
+// One trajectory into its slots. An orbit that ends early (stuck at an accumulation
+// point under stall, or resting for good) stays where it ended: its remaining points
+// repeat that state with flight time zero, as the pure map's iterates would.
+template <real_number Real>
+void brute_force_trajectory(const brute_force_settings<Real>& s, std::int64_t k, std::int64_t ic,
+                            diagram_point<Real>* out) {
+  using std::floor;
+  const zeno_map<Real> z{impact_map<Real>{parameters<Real>(s.kappa[k], s.r)}, s.zeno};
+  std::int64_t written = 0;
+  const orbit_end<Real> end = iterate_periodic<Real>(
+      z, brute_force_initial_condition(s, ic), s.transient + s.record,
+      [&](std::int64_t n, const step_result<Real>& r) {
+        if (n > s.transient) {
+          out[written++] = {r.flight_time, Real(r.state.tau - floor(r.state.tau)), r.state.w, r.what};
+        }
+      });
+  const Real phase = end.state.tau - floor(end.state.tau);
+  for (; written < s.record; ++written) out[written] = {Real(0), phase, end.state.w, end.last};
+}
+
+// Runs on `threads` threads; progress(done, total) after each kappa.
+template <real_number Real, class Progress>
+brute_force_diagram<Real> brute_force(const brute_force_settings<Real>& s, unsigned threads, Progress&& progress) {
+  if (s.transient < 0 || s.record < 1 || s.initial_conditions < 1) {
+    throw error("brute force: transient >= 0, record >= 1 and initial conditions >= 1");
+  }
+  brute_force_diagram<Real> d{s, {}};
+  d.points.resize(static_cast<std::size_t>(s.kappa.n * s.initial_conditions * s.record));
+  parallel_for(
+      s.kappa.n, threads,
+      [&](std::int64_t k) {
+        for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
+          brute_force_trajectory(s, k, ic, &d.points[static_cast<std::size_t>((k * s.initial_conditions + ic) * s.record)]);
+        }
+      },
+      [&](std::int64_t done) { progress(done, s.kappa.n); });
+  return d;
+}
+
+}  // namespace chatter

@@ -1,0 +1,65 @@
+#pragma once
+// Parameter grids and reproducible per-point randomness.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chatter/error.hpp"
+#include "chatter/io/real_text.hpp"
+#include "chatter/real.hpp"
+
+namespace chatter {
+
+// n evenly spaced values from first to last, both included (n = 1: first only).
+template <real_number Real>
+struct linear_grid {
+  Real first;
+  Real last;
+  std::int64_t n;
+
+  Real operator[](std::int64_t i) const {
+    if (n == 1) return first;
+    return first + (last - first) * Real(i) / Real(n - 1);
+  }
+};
+
+// "A:B:N" -> the grid; throws chatter::error naming the text and the rule.
+template <real_number Real>
+linear_grid<Real> parse_grid(std::string_view text) {
+  const auto c1 = text.find(':');
+  const auto c2 = c1 == std::string_view::npos ? c1 : text.find(':', c1 + 1);
+  const std::string t(text);
+  if (c2 == std::string_view::npos || text.find(':', c2 + 1) != std::string_view::npos) {
+    throw error("'" + t + "' is not of the form A:B:N");
+  }
+  const Real a = parse_real<Real>(text.substr(0, c1));
+  const Real b = parse_real<Real>(text.substr(c1 + 1, c2 - c1 - 1));
+  const std::string_view count = text.substr(c2 + 1);
+  std::int64_t n = 0;
+  for (char ch : count) {
+    if (ch < '0' || ch > '9' || n > 1000000000) throw error("'" + t + "': N must be a whole number from 1 to 1e9");
+    n = 10 * n + (ch - '0');
+  }
+  if (count.empty() || n < 1) throw error("'" + t + "': N must be a whole number from 1 to 1e9");
+  if (n == 1 && !(a == b)) throw error("'" + t + "': with N = 1, A and B must be equal");
+  if (n > 1 && !(a < b)) throw error("'" + t + "': the range must run upwards, A < B");
+  return {a, b, n};
+}
+
+// SplitMix64: a well-mixed 64-bit value from a seed and indices, so every grid
+// point draws the same numbers whatever the thread that computes it.
+constexpr std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// A uniform double in [0, 1) from (seed, i, j, k).
+inline double uniform01(std::uint64_t seed, std::uint64_t i, std::uint64_t j, std::uint64_t k) {
+  const std::uint64_t h = mix64(mix64(mix64(seed ^ mix64(i)) ^ j) ^ (k * 0xD1B54A32D192ED03ULL));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+}  // namespace chatter

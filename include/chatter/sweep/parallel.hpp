@@ -1,0 +1,56 @@
+#pragma once
+// Deterministic parallel execution: work items 0..n-1 are handed out to threads
+// through an atomic counter; each item writes only its own result slot, so the
+// output is bit-identical for any number of threads.
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace chatter {
+
+// Threads to use: `requested` if positive, else all the hardware offers.
+inline unsigned thread_count(int requested) {
+  if (requested > 0) return static_cast<unsigned>(requested);
+  return std::max(1U, std::thread::hardware_concurrency());
+}
+
+// Calls work(i) for every i in [0, n) on `threads` threads; after each item,
+// progress(done) on the calling thread's behalf (serialised). The first exception
+// thrown by any item is rethrown here once all threads have stopped.
+template <class Work, class Progress>
+void parallel_for(std::int64_t n, unsigned threads, Work&& work, Progress&& progress) {
+  std::atomic<std::int64_t> next{0};
+  std::atomic<std::int64_t> done{0};
+  std::mutex guard;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (;;) {
+      const std::int64_t i = next.fetch_add(1);
+      if (i >= n) return;
+      try {
+        work(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(guard);
+        if (!failure) failure = std::current_exception();
+        next.store(n);
+        return;
+      }
+      const std::int64_t finished = done.fetch_add(1) + 1;
+      std::lock_guard<std::mutex> lock(guard);
+      progress(finished);
+    }
+  };
+  const unsigned count = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(n, 1)));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < count; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace chatter
