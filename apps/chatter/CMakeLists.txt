@@ -5,6 +5,7 @@ add_executable(chatter_cli
   cli_support.cpp
   map_command.cpp
   orbit_command.cpp
+  periodic_command.cpp
   output_file.cpp
   simulate_command.cpp)
 set_target_properties(chatter_cli PROPERTIES OUTPUT_NAME chatter)

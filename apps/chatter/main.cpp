@@ -9,6 +9,7 @@
 #include "bifurcation_command.hpp"
 #include "map_command.hpp"
 #include "orbit_command.hpp"
+#include "periodic_command.hpp"
 #include "simulate_command.hpp"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
   setup_orbit(*app.add_subcommand("orbit", "The impact sequence from one state"), orbit);
   bifurcation_options bifurcation;
   setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"), bifurcation);
+  periodic_options periodic;
+  setup_periodic(*app.add_subcommand("periodic", "Period-1 orbits with integer flight times and their bifurcations"),
+                 periodic);
   simulate_options simulate;
   setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
                  simulate);
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
+    if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

@@ -135,6 +135,14 @@ b2=$("$chatter" bifurcation --kappa 0.5:2:30 --r 0.8 --transient 200 --record 5 
 rows=$("$chatter" bifurcation --kappa 0.5:2:30 --r 0.8 --transient 200 --record 5 --ics 4 | wc -l)
 [ "$rows" -eq 601 ] && pass || fail "bifurcation rows: $rows"
 
+# periodic: the table and the orbits.
+expect_error "periodic bad r" "" periodic --r 0
+expect_error "periodic n-max 0" "" periodic --r 0.8 --n-max 0
+expect_error "periodic bad kappa" "" periodic --r 0.8 --kappa nan
+t=$("$chatter" periodic --r 0.8 --n-max 2 | sed -n 2p)
+[ "$t" = "1,0.34906585039886584,1.070836468247907,0.88888888888888895" ] && pass || fail "periodic table: $t"
+"$chatter" periodic --r 0.8 --kappa 1.0 --n-max 1 | grep -q '^1,lower,.*,1,1,' && pass || fail "stable lower branch at kappa 1"
+
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 

@@ -1,0 +1,19 @@
+#pragma once
+// chatter periodic: period-1 orbits with integer flight times, their stability and bifurcation values.
+#include <CLI/CLI.hpp>
+
+#include <iosfwd>
+#include <string>
+
+namespace chatter::cli {
+
+struct periodic_options {
+  std::string r;
+  std::string kappa;  // empty: the table of bifurcation values
+  int n_max = 5;
+};
+
+void setup_periodic(CLI::App& app, periodic_options& options);
+void run_periodic(const periodic_options& options, std::ostream& out);
+
+}  // namespace chatter::cli
