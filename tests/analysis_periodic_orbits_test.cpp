@@ -106,3 +106,49 @@ TEST(PeriodicOrbits, BruteForceStripesLieBetweenSaddleNodeAndPeriodDoubling) {
 
 }  // namespace
 }  // namespace chatter
+
+namespace chatter {
+namespace {
+
+TEST(PeriodicOrbits, NewtonFindsThePeriodOneOrbitAndItsMultipliers) {
+  const double kappa = 1.0, r = 0.8;
+  const impact_map<double> map(parameters<double>(kappa, r));
+  const period_one_orbit<double> exact = period_one_orbits(map, 1).front();
+  const periodic_orbit<double> o = find_periodic_orbit(map, {exact.x.tau + 0.01, exact.x.w - 0.02}, 1, 1);
+  EXPECT_NEAR(o.x.tau, exact.x.tau, 1e-13);
+  EXPECT_NEAR(o.x.w, exact.x.w, 1e-13);
+  EXPECT_NEAR(std::abs(o.multipliers[0]), r, 1e-12);  // complex pair of modulus sqrt(det) = r
+  EXPECT_LT(o.iterations, 8);
+}
+
+TEST(PeriodicOrbits, NewtonFindsAPeriodTwoOrbitWithAnIntermediateImpact) {
+  // Past kappa_pd(1) the stable orbit has two impacts per two periods with flight
+  // times other than 1 (the paper's Fig. 7 kind). Start Newton from where a long
+  // iteration settles; the orbit it finds is stable, its flight times add up to 2.
+  const double r = 0.8, kappa = period_doubling_kappa(1, r) + 0.02;
+  const impact_map<double> map(parameters<double>(kappa, r));
+  const period_one_orbit<double> p1 = period_one_orbits(map, 1).front();
+  impact_state<double> x{p1.x.tau + 1e-3, p1.x.w};
+  for (int i = 0; i < 4000; ++i) {
+    x = map.forward(x).state;
+    x.tau -= std::floor(x.tau);
+  }
+  const periodic_orbit<double> o = find_periodic_orbit(map, x, 2, 2);
+  const step_result<double> first = map.forward(o.x);
+  const step_result<double> second = map.forward(first.state);
+  EXPECT_GT(std::abs(first.flight_time - 1.0), 1e-3);
+  EXPECT_NEAR(first.flight_time + second.flight_time, 2.0, 1e-12);
+  EXPECT_LT(std::abs(o.multipliers[0]), 1.0);
+  EXPECT_LT(std::abs(o.multipliers[1]), 1.0);
+  // The product of the multipliers is det = r^4 (each impact contracts area by r^2 on a cycle).
+  EXPECT_NEAR((o.multipliers[0] * o.multipliers[1]).real(), std::pow(r, 4), 1e-10);
+}
+
+TEST(PeriodicOrbits, NewtonRefusesNonsense) {
+  const impact_map<double> map(parameters<double>(1.0, 0.8));
+  EXPECT_THROW(find_periodic_orbit(map, {0.3, 1.0}, 0, 1), error);
+  EXPECT_THROW(find_periodic_orbit(map, {0.3, 1.0}, 1, -1), error);
+}
+
+}  // namespace
+}  // namespace chatter

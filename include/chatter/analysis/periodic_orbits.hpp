@@ -121,3 +121,49 @@ std::vector<period_one_orbit<Real>> period_one_orbits(const impact_map<Real>& ma
 }
 
 }  // namespace chatter
+
+namespace chatter {
+
+template <real_number Real>
+struct periodic_orbit {
+  impact_state<Real> x;     // one point of the orbit
+  int impacts;              // p: impacts per period
+  std::int64_t periods;     // m: excitation periods per period of the orbit
+  matrix2<Real> monodromy;  // Jacobian of P^p at x
+  std::array<std::complex<double>, 2> multipliers;  // Floquet multipliers
+  Real residual;            // |P^p(x) - x - (m, 0)|
+  int iterations;
+};
+
+// Newton's method for an orbit with p impacts in m excitation periods, P^p(x) = x + (m, 0),
+// from a nearby start (a point of a brute-force diagram, say). Every step must be a
+// flight (the Jacobian is the product of the steps'). Throws chatter::error if it does
+// not converge within 50 iterations.
+template <real_number Real>
+periodic_orbit<Real> find_periodic_orbit(const impact_map<Real>& map, impact_state<Real> x, int p, std::int64_t m) {
+  using std::abs;
+  if (p < 1 || m < 0) throw error("periodic orbit: p >= 1 impacts in m >= 0 periods");
+  const Real tolerance = 64 * epsilon<Real>() * Real(1 + m);
+  for (int it = 1; it <= 50; ++it) {
+    matrix2<Real> product{{{Real(1), Real(0)}, {Real(0), Real(1)}}};
+    impact_state<Real> y = x;
+    for (int k = 0; k < p; ++k) {
+      product = multiply(jacobian(map, y), product);
+      y = map.forward(y).state;
+    }
+    const Real f0 = y.tau - x.tau - Real(m);
+    const Real f1 = y.w - x.w;
+    const Real residual = abs(f0) + abs(f1);
+    if (residual <= tolerance) return {x, p, m, product, eigenvalues(product), residual, it};
+    // (J - I) dx = -F
+    const Real a = product[0][0] - 1, b = product[0][1], c = product[1][0], d = product[1][1] - 1;
+    const Real det = a * d - b * c;
+    if (det == Real(0)) throw error("periodic orbit: singular Newton step (a multiplier equals 1)");
+    x.tau -= (d * f0 - b * f1) / det;
+    x.w -= (a * f1 - c * f0) / det;
+    if (!(x.w > Real(0))) throw error("periodic orbit: Newton left the region w > 0");
+  }
+  throw error("periodic orbit: Newton's method did not converge in 50 iterations");
+}
+
+}  // namespace chatter
