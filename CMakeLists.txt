@@ -38,6 +38,9 @@ target_include_directories(chatter PUBLIC
 target_compile_features(chatter PUBLIC cxx_std_20)
 target_link_libraries(chatter PUBLIC Boost::headers MPFR::MPFR Quadmath::Quadmath PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
 
+if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
+  add_subdirectory(plot)
+endif()
 if(CHATTER_BUILD_APPS)
   add_subdirectory(apps/chatter)
 endif()

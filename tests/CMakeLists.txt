@@ -23,3 +23,5 @@ add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test
 add_test(NAME consumer.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 add_subdirectory(siconos)
+chatter_test(plot_tests plot/figure_test.cpp)
+target_link_libraries(plot_tests PRIVATE chatter::plot)

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "chatter/analysis/brute_force.hpp"
+#include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
@@ -32,6 +33,7 @@ void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
       ->check(CLI::Range(0, 1024));
   app.add_option("--seed", o.seed, "Seed of the initial conditions")->capture_default_str();
   app.add_option("--out", o.out, "Write the CSV here instead of to standard output");
+  app.add_option("--plot", o.plot, "Draw the diagram (flight time against kappa) as PNG or SVG");
   app.footer(
       "Writes CSV 'kappa,ic,n,flight_time,phase,w,event': for each kappa and initial condition the recorded\n"
       "impacts n = 1..record after the transient (phase = tau mod 1). An orbit that ends early (stuck under\n"
@@ -56,7 +58,9 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
                               "of 2e8 (about 10 GB in memory)",
                               s.kappa.n, s.initial_conditions, s.record, points));
     }
+    check_plot_path(o.plot);
     std::unique_ptr<output_file> file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
+    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
     progress_bar bar("bifurcation");
     const brute_force_diagram<Real> d =
         brute_force(s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
@@ -78,6 +82,30 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
       }
     }
     sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (figure_file) {
+      std::vector<double> x, y;
+      x.reserve(d.points.size());
+      y.reserve(d.points.size());
+      double top = 0;
+      for (std::int64_t k = 0; k < s.kappa.n; ++k) {
+        for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
+          for (std::int64_t n = 0; n < s.record; ++n) {
+            x.push_back(static_cast<double>(s.kappa[k]));
+            y.push_back(static_cast<double>(d.at(k, ic, n).flight_time));
+            top = std::max(top, y.back());
+          }
+        }
+      }
+      top = std::min(top, 12.0);
+      // The axis starts below zero so that chattering (flight time ~ 0) is not hidden under it.
+      const double lo = static_cast<double>(s.kappa.first), hi = static_cast<double>(s.kappa.last);
+      plot::figure f(fmt::format("brute force: r = {}, {} transient impacts, {} starts, zeno = {}", o.r, s.transient,
+                                 s.initial_conditions, o.zeno),
+                     {lo, hi > lo ? hi : lo + 1, "κ"}, {-0.03 * (top + 0.1), top + 0.1, "flight time"});
+      f.density(x, y);
+      f.save(figure_file->temporary_path());
+      figure_file->commit();
+    }
     if (file) file->commit();
   });
 }

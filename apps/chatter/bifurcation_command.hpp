@@ -19,6 +19,7 @@ struct bifurcation_options {
   int threads = 0;
   std::uint64_t seed = 1;
   std::string out;
+  std::string plot;
 };
 
 void setup_bifurcation(CLI::App& app, bifurcation_options& options);

@@ -17,6 +17,7 @@ struct orbit_options {
   bool inverse = false;
   bool summary = false;
   std::string zeno = "resolve";
+  std::string plot;
   std::string precision = "double";
 };
 

@@ -13,7 +13,12 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw error("output path is empty");
   if (fs::is_directory(path_)) throw error("'" + path_ + "' is a directory, not a file");
   std::random_device seed;
-  temporary_ = path_ + ".part" + std::to_string(seed() % 1000000);
+  // Beside the target, keeping its extension (figure writers go by it): x.png -> x.part123.png.
+  const std::string tag = ".part" + std::to_string(seed() % 1000000);
+  const auto slash = path_.find_last_of('/');
+  const auto dot = path_.find_last_of('.');
+  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+  temporary_ = has_extension ? path_.substr(0, dot) + tag + path_.substr(dot) : path_ + tag;
   out_.open(temporary_, std::ios::out | std::ios::trunc);
   if (!out_) throw error("cannot write '" + path_ + "': " + std::strerror(errno));
 }

@@ -16,6 +16,8 @@ class output_file {
   output_file& operator=(const output_file&) = delete;
 
   std::ostream& stream() { return out_; }
+  // For writers that open the file themselves (figures): write here, then commit().
+  const std::string& temporary_path() const { return temporary_; }
   void commit();
 
  private:

@@ -6,6 +6,7 @@
 #include <memory>
 #include <ostream>
 
+#include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
 #include "output_file.hpp"
 
@@ -30,6 +31,7 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
       ->capture_default_str();
   app.add_option("--out", o.out, "Write the time series here (CSV) instead of to standard output");
   app.add_option("--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
+  app.add_option("--plot", o.plot, "Draw ball and table against time as PNG or SVG");
   app.add_flag("--summary", o.summary, "Write one line of counts to standard output and nothing else");
   app.add_option("--g", o.g, "Gravity [m/s^2]: adds dimensional columns (needs --omega)");
   app.add_option("--omega", o.omega, "Excitation frequency Omega [rad/s] (needs --g)");
@@ -66,13 +68,24 @@ units parse_units(const simulate_options& o) {
   return u;
 }
 
+struct result {
+  std::vector<double> t, ball, table;  // for the figure
+  std::string series;
+  std::string impacts = "n,tau,w,event,detail\n";
+  std::string summary;
+};
+
 void write_header(std::string& text, const units& u) {
   text += "t,gap,velocity,table,ball";
   if (u.dimensional) text += ",t_s,gap_m,velocity_m_s,table_m,ball_m";
   text += '\n';
 }
 
-void write_sample(std::string& text, const units& u, double t, double gap, double velocity, double table) {
+void write_sample(result& r, const units& u, double t, double gap, double velocity, double table) {
+  r.t.push_back(t);
+  r.ball.push_back(gap + table);
+  r.table.push_back(table);
+  std::string& text = r.series;
   text += fmt::format("{},{},{},{},{}", format_real(t), format_real(gap), format_real(velocity), format_real(table),
                       format_real(gap + table));
   if (u.dimensional) {
@@ -83,11 +96,6 @@ void write_sample(std::string& text, const units& u, double t, double gap, doubl
   text += '\n';
 }
 
-struct result {
-  std::string series;
-  std::string impacts = "n,tau,w,event,detail\n";
-  std::string summary;
-};
 
 result simulate_event(const simulate_options& o, const parameters<double>& p, double t_end, double x0, double v0,
                       const units& u) {
@@ -103,7 +111,7 @@ result simulate_event(const simulate_options& o, const parameters<double>& p, do
       });
   write_header(out.series, u);
   for (const motion_sample<double>& s : m.sample(o.samples, t_end)) {
-    write_sample(out.series, u, s.t, s.gap, s.velocity, s.table);
+    write_sample(out, u, s.t, s.gap, s.velocity, s.table);
   }
   out.summary = fmt::format("steps={} impacts={} contact_phases={} accumulations={} last={}\n", n, c.impacts,
                             c.contact_phases, c.accumulations, to_string(c.last));
@@ -123,7 +131,7 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
   moreau_bookkeeping<double> book;
   const std::int64_t stride = std::max<std::int64_t>(1, steps / o.samples);
   write_header(out.series, u);
-  write_sample(out.series, u, 0.0, x0, v0, -p.kappa() / (2 * M_PI * M_PI) * 0.0);
+  write_sample(out, u, 0.0, x0, v0, -p.kappa() / (2 * M_PI * M_PI) * 0.0);
   std::int64_t row = 0;
   std::int64_t contact_start = 0;
   std::int64_t previous_run = 0;
@@ -139,7 +147,7 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
     previous_run = book.run;
     if (s.k % stride == 0) {
       const double t = scheme.time(s.k);
-      write_sample(out.series, u, t, s.gap, s.velocity, -p.kappa() / (2 * M_PI * M_PI) * std::sin(2 * M_PI * t));
+      write_sample(out, u, t, s.gap, s.velocity, -p.kappa() / (2 * M_PI * M_PI) * std::sin(2 * M_PI * t));
     }
   });
   if (book.run >= 2) {  // a contact phase still going at the end
@@ -177,6 +185,8 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
   std::unique_ptr<output_file> series_file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
   std::unique_ptr<output_file> impacts_file =
       o.impacts.empty() ? nullptr : std::make_unique<output_file>(o.impacts);
+  check_plot_path(o.plot);
+  std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
   const result r = o.method == "moreau" ? simulate_moreau(o, p, t_end, x0, v0, u) : simulate_event(o, p, t_end, x0, v0, u);
   if (series_file) {
     series_file->stream() << r.series;
@@ -185,6 +195,20 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
   if (impacts_file) {
     impacts_file->stream() << r.impacts;
     impacts_file->commit();
+  }
+  if (figure_file) {
+    double lo = 0, hi = 0;
+    for (double b : r.ball) hi = std::max(hi, b);
+    for (double t : r.table) lo = std::min(lo, t);
+    const double t_last = r.t.empty() ? t_end : r.t.back();
+    const std::string method = o.method == "moreau" ? "Moreau time-stepping, h = " + o.h : "exact (event-driven)";
+    plot::figure f(fmt::format("{}: \u03ba = {}, r = {}", method, kappa_text(o), o.r),
+                   {0, t_last > 0 ? t_last : 1, "t (excitation periods)"},
+                   {lo - 0.05 * (hi - lo + 0.01), hi + 0.05 * (hi - lo + 0.01), "height (2\u03c0\u00b2g/\u03a9\u00b2)"});
+    f.line(r.t, r.table, {0.55, 0.55, 0.55}, 1.2, "table");
+    f.line(r.t, r.ball, {0.1, 0.25, 0.8}, 1.5, "ball");
+    f.save(figure_file->temporary_path());
+    figure_file->commit();
   }
   if (o.summary) {
     out << r.summary;

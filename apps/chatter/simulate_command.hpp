@@ -20,6 +20,7 @@ struct simulate_options {
   std::int64_t samples = 2000;
   std::string out;
   std::string impacts;
+  std::string plot;
   bool summary = false;
   std::string g;      // dimensional output: gravity [m/s^2]
   std::string omega;  // and excitation frequency [rad/s]
