@@ -131,7 +131,7 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
   moreau_bookkeeping<double> book;
   const std::int64_t stride = std::max<std::int64_t>(1, steps / o.samples);
   write_header(out.series, u);
-  write_sample(out, u, 0.0, x0, v0, -p.kappa() / (2 * M_PI * M_PI) * 0.0);
+  write_sample(out, u, 0.0, x0, v0, table_position(p.kappa(), 0.0));
   std::int64_t row = 0;
   std::int64_t contact_start = 0;
   std::int64_t previous_run = 0;
@@ -147,7 +147,7 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
     previous_run = book.run;
     if (s.k % stride == 0) {
       const double t = scheme.time(s.k);
-      write_sample(out, u, t, s.gap, s.velocity, -p.kappa() / (2 * M_PI * M_PI) * std::sin(2 * M_PI * t));
+      write_sample(out, u, t, s.gap, s.velocity, table_position(p.kappa(), t));
     }
   });
   if (book.run >= 2) {  // a contact phase still going at the end

@@ -19,6 +19,13 @@
 
 namespace chatter {
 
+// The table's position -(kappa / 2 pi^2) sin 2 pi t, in the units of the gap.
+template <real_number Real>
+Real table_position(const Real& kappa, const Real& t) {
+  using std::sin;
+  return -kappa / (2 * pi<Real>() * pi<Real>()) * sin(two_pi<Real>() * t);
+}
+
 template <real_number Real>
 struct motion_sample {
   Real t;
@@ -52,9 +59,8 @@ class motion {
 
   // The state at time t inside segment s.
   motion_sample<Real> at(const motion_segment<Real>& s, const Real& t) const {
-    using std::sin;
     motion_sample<Real> out{t, Real(0), Real(0), Real(0), Real(0)};
-    out.table = -k_.kappa_over_two_pi_sq * sin(k_.two_pi * t);
+    out.table = table_position(k_.kappa, t);
     if (!s.contact) {
       const Real dt = t - s.t0;
       if (dt > Real(0)) {
