@@ -40,6 +40,13 @@ target_link_libraries(chatter PUBLIC Boost::headers MPFR::MPFR Quadmath::Quadmat
 
 if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
   add_subdirectory(plot)
+  # HDF5 output of large diagrams (Debian: libhdf5-dev); only the CLI and its tests link it.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+  add_library(chatter_hdf5 src/io/diagram_hdf5.cpp)
+  add_library(chatter::hdf5 ALIAS chatter_hdf5)
+  target_include_directories(chatter_hdf5 PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  target_link_libraries(chatter_hdf5 PRIVATE PkgConfig::HDF5 chatter::chatter chatter_warnings)
 endif()
 if(CHATTER_BUILD_APPS)
   add_subdirectory(apps/chatter)

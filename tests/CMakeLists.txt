@@ -25,3 +25,5 @@ add_test(NAME consumer.find_package
 add_subdirectory(siconos)
 chatter_test(plot_tests plot/figure_test.cpp)
 target_link_libraries(plot_tests PRIVATE chatter::plot)
+chatter_test(hdf5_tests io/diagram_hdf5_test.cpp)
+target_link_libraries(hdf5_tests PRIVATE chatter::hdf5)

@@ -10,5 +10,5 @@ add_executable(chatter_cli
   simulate_command.cpp)
 set_target_properties(chatter_cli PROPERTIES OUTPUT_NAME chatter)
 find_package(Threads REQUIRED)
-target_link_libraries(chatter_cli PRIVATE chatter::chatter chatter::plot CLI11::CLI11 fmt::fmt Threads::Threads chatter_warnings)
+target_link_libraries(chatter_cli PRIVATE chatter::chatter chatter::plot chatter::hdf5 CLI11::CLI11 fmt::fmt Threads::Threads chatter_warnings)
 install(TARGETS chatter_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

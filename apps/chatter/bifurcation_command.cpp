@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "chatter/analysis/brute_force.hpp"
+#include "chatter/io/diagram_hdf5.hpp"
 #include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
 #include "output_file.hpp"
@@ -32,7 +33,7 @@ void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
   app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it")
       ->check(CLI::Range(0, 1024));
   app.add_option("--seed", o.seed, "Seed of the initial conditions")->capture_default_str();
-  app.add_option("--out", o.out, "Write the CSV here instead of to standard output");
+  app.add_option("--out", o.out, "Write the diagram here: CSV, or HDF5 if the name ends in .h5 (large runs)");
   app.add_option("--plot", o.plot, "Draw the diagram (flight time against kappa) as PNG or SVG");
   app.footer(
       "Writes CSV 'kappa,ic,n,flight_time,phase,w,event': for each kappa and initial condition the recorded\n"
@@ -59,29 +60,52 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
                               s.kappa.n, s.initial_conditions, s.record, points));
     }
     check_plot_path(o.plot);
+    const bool hdf5 = o.out.size() > 3 && o.out.compare(o.out.size() - 3, 3, ".h5") == 0;
     std::unique_ptr<output_file> file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
     std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
     progress_bar bar("bifurcation");
     const brute_force_diagram<Real> d =
         brute_force(s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
-    std::ostream& sink = file ? file->stream() : out;
-    fmt::memory_buffer buffer;
-    fmt::format_to(std::back_inserter(buffer), "kappa,ic,n,flight_time,phase,w,event\n");
-    for (std::int64_t k = 0; k < s.kappa.n; ++k) {
-      const std::string kappa = format_real(s.kappa[k]);
-      for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-        for (std::int64_t n = 0; n < s.record; ++n) {
-          const diagram_point<Real>& p = d.at(k, ic, n);
-          fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{}\n", kappa, ic, n + 1,
-                         format_real(p.flight_time), format_real(p.phase), format_real(p.w), to_string(p.what));
+    if (hdf5) {
+      hdf5_diagram h{{}, s.initial_conditions, s.record, {}, {}, {}, {}, {}};
+      for (std::int64_t k = 0; k < s.kappa.n; ++k) h.kappa.push_back(static_cast<double>(s.kappa[k]));
+      for (const diagram_point<Real>& p : d.points) {
+        h.flight_time.push_back(static_cast<double>(p.flight_time));
+        h.phase.push_back(static_cast<double>(p.phase));
+        h.w.push_back(static_cast<double>(p.w));
+        h.event.push_back(static_cast<std::int8_t>(p.what));
+      }
+      h.attributes = {{"r", o.r},
+                      {"kappa_grid", o.kappa},
+                      {"transient", std::to_string(s.transient)},
+                      {"zeno", o.zeno},
+                      {"precision", o.precision},
+                      {"seed", std::to_string(s.seed)},
+                      {"event_codes", "0 flight, 1 grazing, 2 stick, 3 rest, 4 escape, 5 accumulation, 6 stuck"}};
+      write_hdf5(file->temporary_path(), h);
+      file->commit();
+      file.reset();
+    }
+    if (!hdf5) {
+      std::ostream& sink = file ? file->stream() : out;
+      fmt::memory_buffer buffer;
+      fmt::format_to(std::back_inserter(buffer), "kappa,ic,n,flight_time,phase,w,event\n");
+      for (std::int64_t k = 0; k < s.kappa.n; ++k) {
+        const std::string kappa = format_real(s.kappa[k]);
+        for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
+          for (std::int64_t n = 0; n < s.record; ++n) {
+            const diagram_point<Real>& p = d.at(k, ic, n);
+            fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{}\n", kappa, ic, n + 1,
+                           format_real(p.flight_time), format_real(p.phase), format_real(p.w), to_string(p.what));
+          }
+        }
+        if (buffer.size() > (1U << 20)) {
+          sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+          buffer.clear();
         }
       }
-      if (buffer.size() > (1U << 20)) {
-        sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        buffer.clear();
-      }
+      sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     }
-    sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     if (figure_file) {
       std::vector<double> x, y;
       x.reserve(d.points.size());

@@ -135,6 +135,9 @@ b2=$("$chatter" bifurcation --kappa 0.5:2:30 --r 0.8 --transient 200 --record 5 
 rows=$("$chatter" bifurcation --kappa 0.5:2:30 --r 0.8 --transient 200 --record 5 --ics 4 | wc -l)
 [ "$rows" -eq 601 ] && pass || fail "bifurcation rows: $rows"
 
+h5=$("$chatter" bifurcation --kappa 0.5:2:30 --r 0.8 --transient 200 --record 5 --ics 4 --out "$tmp/d.h5")
+[ -z "$h5" ] && [ "$(head -c 4 "$tmp/d.h5" | od -An -c | tr -d ' ')" = "211HDF" ] && pass || fail "bifurcation .h5 output"
+
 # periodic: the table and the orbits.
 expect_error "periodic bad r" "" periodic --r 0
 expect_error "periodic n-max 0" "" periodic --r 0.8 --n-max 0
