@@ -18,13 +18,13 @@ void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
   app.add_option("--kappa", o.kappa, "Grid A:B:N of N values of kappa from A to B")->required();
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
   app.add_option("--transient", o.transient, "Impacts discarded first (>= 0)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000000}))
       ->capture_default_str();
   app.add_option("--record", o.record, "Impacts recorded after the transient (>= 1)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
       ->capture_default_str();
   app.add_option("--ics", o.ics, "Initial conditions per kappa (>= 1): tau0 in [0, 1), w0 in [0, 5), from --seed")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
       ->capture_default_str();
   app.add_option("--zeno", o.zeno, "Accumulation points: resolve, stall (the paper's pure map) or underflow")
       ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
@@ -32,7 +32,9 @@ void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
   add_precision_option(app, o.precision);
   app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it")
       ->check(CLI::Range(0, 1024));
-  app.add_option("--seed", o.seed, "Seed of the initial conditions")->capture_default_str();
+  app.add_option("--seed", o.seed, "Seed of the initial conditions (a whole number >= 0)")
+      ->check(CLI::Range(0.0, 1.8e19))
+      ->capture_default_str();
   app.add_option("--out", o.out, "Write the diagram here: CSV, or HDF5 if the name ends in .h5 (large runs)");
   app.add_option("--plot", o.plot, "Draw the diagram (flight time against kappa) as PNG or SVG");
   app.footer(

@@ -19,7 +19,7 @@ void setup_orbit(CLI::App& app, orbit_options& o) {
   app.add_option("--w", o.w, "Initial post-impact velocity (>= 0)")->capture_default_str();
   app.add_option("-n,--impacts", o.impacts, "Number of impacts to compute (>= 1)")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000000}));
   app.add_flag("--inverse", o.inverse, "Iterate the backward map P^-1");
   app.add_flag("--summary", o.summary, "Write one line: impacts computed and the final state");
   app.add_option("--zeno", o.zeno, "Accumulation points (forward only): resolve, stall or underflow")

@@ -26,8 +26,8 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   app.add_option("--zeno", o.zeno, "Accumulation points of --method event: resolve, stall or underflow")
       ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
       ->capture_default_str();
-  app.add_option("--samples", o.samples, "Samples of the time series (>= 1)")
-      ->check(CLI::PositiveNumber)
+  app.add_option("--samples", o.samples, "Samples of the time series (1 to 1e8)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();
   app.add_option("--out", o.out, "Write the time series here (CSV) instead of to standard output");
   app.add_option("--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
