@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <ostream>
+#include <utility>
 
 #include "chatter/analysis/periodic_orbits.hpp"
 #include "cli_support.hpp"
@@ -12,6 +14,8 @@ namespace chatter::cli {
 void setup_periodic(CLI::App& app, periodic_options& o) {
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
   app.add_option("--kappa", o.kappa, "Give the orbits at this kappa (without: the table of bifurcation values)");
+  app.add_option("--orbit", o.orbit, "With --kappa and --from: an orbit of P impacts in M periods (P:M), by Newton's method");
+  app.add_option("--from", o.from, "Start TAU,W of --orbit's Newton iteration");
   app.add_option("--n-max", o.n_max, "Largest flight time n (1 to 1000)")->check(CLI::Range(1, 1000))->capture_default_str();
   app.footer(
       "Without --kappa: 'n,kappa_sn,kappa_pd,w' - the period-1 orbit with flight time n exists from kappa_sn(n) =\n"
@@ -21,9 +25,47 @@ void setup_periodic(CLI::App& app, periodic_options& o) {
       "flight would touch the table before s = n (then no stability is given).");
 }
 
+namespace {
+
+// "A:B" or "A,B" -> two fields.
+std::pair<std::string, std::string> split_two(const std::string& text, char sep, const std::string& option) {
+  const auto at = text.find(sep);
+  if (at == std::string::npos || text.find(sep, at + 1) != std::string::npos) {
+    throw error(option + " '" + text + "': expected two values separated by '" + std::string(1, sep) + "'");
+  }
+  return {text.substr(0, at), text.substr(at + 1)};
+}
+
+int whole(const std::string& text, const std::string& option, int lo, int hi) {
+  const double v = parse_option<double>(option, text);
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
+    throw error(option + " '" + text + "': must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
 void run_periodic(const periodic_options& o, std::ostream& out) {
   const double r = parse_r<double>(o.r);
   std::string text;
+  if (!o.orbit.empty() || !o.from.empty()) {
+    if (o.orbit.empty() || o.from.empty() || o.kappa.empty()) throw error("--orbit needs --kappa and --from");
+    const auto [p_text, m_text] = split_two(o.orbit, ':', "--orbit");
+    const int p = whole(p_text, "--orbit", 1, 10000);
+    const int m = whole(m_text, "--orbit", 0, 1000000);
+    const auto [tau_text, w_text] = split_two(o.from, ',', "--from");
+    const impact_map<double> map(parameters<double>(parse_kappa<double>(o.kappa), r));
+    const periodic_orbit<double> orbit = find_periodic_orbit(
+        map, {parse_option<double>("--from", tau_text), parse_velocity<double>("--from", w_text)}, p, m);
+    text = "tau,w,impacts,periods,mu1_re,mu1_im,mu2_re,mu2_im,residual,iterations\n";
+    text += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_real(orbit.x.tau), format_real(orbit.x.w), p, m,
+                        format_real(orbit.multipliers[0].real()), format_real(orbit.multipliers[0].imag()),
+                        format_real(orbit.multipliers[1].real()), format_real(orbit.multipliers[1].imag()),
+                        format_real(orbit.residual), orbit.iterations);
+    out << text;
+    return;
+  }
   if (o.kappa.empty()) {
     text = "n,kappa_sn,kappa_pd,w\n";
     for (int n = 1; n <= o.n_max; ++n) {

@@ -11,6 +11,8 @@ struct periodic_options {
   std::string r;
   std::string kappa;  // empty: the table of bifurcation values
   int n_max = 5;
+  std::string orbit;  // P:M, with --from: Newton's method for P^P(x) = x + (M, 0)
+  std::string from;   // TAU,W
 };
 
 void setup_periodic(CLI::App& app, periodic_options& options);

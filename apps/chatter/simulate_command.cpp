@@ -21,6 +21,7 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   app.add_option("--amplitude", o.amplitude, "Table amplitude A [m] with --g and --omega: kappa = A Omega^2 / g");
   app.add_option("--h", o.h, "Time step of --method moreau, in excitation periods (> 0)")->capture_default_str();
   app.add_option("--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
+  app.add_option("--t0", o.t0, "Start time (phase) in periods; the run covers [t0, t0 + t-end]")->capture_default_str();
   app.add_option("--x0", o.x0, "Initial gap xi at t = 0 (>= 0, dimensionless)")->capture_default_str();
   app.add_option("--v0", o.v0, "Initial relative velocity w at t = 0 (dimensionless)")->capture_default_str();
   app.add_option("--zeno", o.zeno, "Accumulation points of --method event: resolve, stall or underflow")
@@ -32,6 +33,7 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   app.add_option("--out", o.out, "Write the time series here (CSV) instead of to standard output");
   app.add_option("--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
   app.add_option("--plot", o.plot, "Draw ball and table against time as PNG or SVG");
+  app.add_flag("--plot-gap", o.plot_gap, "With --plot: draw the gap xi instead of ball and table");
   app.add_flag("--summary", o.summary, "Write one line of counts to standard output and nothing else");
   app.add_option("--g", o.g, "Gravity [m/s^2]: adds dimensional columns (needs --omega)");
   app.add_option("--omega", o.omega, "Excitation frequency Omega [rad/s] (needs --g)");
@@ -97,20 +99,20 @@ void write_sample(result& r, const units& u, double t, double gap, double veloci
 }
 
 
-result simulate_event(const simulate_options& o, const parameters<double>& p, double t_end, double x0, double v0,
-                      const units& u) {
+result simulate_event(const simulate_options& o, const parameters<double>& p, double t0, double t_end, double x0,
+                      double v0, const units& u) {
   result out;
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy_named(o.zeno)};
   motion<double> m{p};
   std::int64_t n = 0;
   const simulation_counts<double> c =
-      simulate_events(m, z, x0, v0, t_end, [&](const impact_state<double>&, const step_result<double>& s) {
+      simulate_events(m, z, t0, x0, v0, t0 + t_end, [&](const impact_state<double>&, const step_result<double>& s) {
         ++n;
         out.impacts += fmt::format("{},{},{},{},{}\n", n, format_real(s.state.tau), format_real(s.state.w),
                                    to_string(s.what), s.tail_impacts);
       });
   write_header(out.series, u);
-  for (const motion_sample<double>& s : m.sample(o.samples, t_end)) {
+  for (const motion_sample<double>& s : m.sample(o.samples, t0 + t_end)) {
     write_sample(out, u, s.t, s.gap, s.velocity, s.table);
   }
   out.summary = fmt::format("steps={} impacts={} contact_phases={} accumulations={} last={}\n", n, c.impacts,
@@ -118,8 +120,8 @@ result simulate_event(const simulate_options& o, const parameters<double>& p, do
   return out;
 }
 
-result simulate_moreau(const simulate_options& o, const parameters<double>& p, double t_end, double x0, double v0,
-                       const units& u) {
+result simulate_moreau(const simulate_options& o, const parameters<double>& p, double t0, double t_end, double x0,
+                       double v0, const units& u) {
   result out;
   const double h = positive("--h", o.h);
   const double steps_wanted = std::ceil(t_end / h);
@@ -127,11 +129,11 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
     throw error("--t-end / --h = " + format_real(steps_wanted) + " steps: more than the limit of 1e11");
   }
   const auto steps = static_cast<std::int64_t>(steps_wanted);
-  const moreau_scheme<double> scheme(p, h);
+  const moreau_scheme<double> scheme(p, h, t0);
   moreau_bookkeeping<double> book;
   const std::int64_t stride = std::max<std::int64_t>(1, steps / o.samples);
   write_header(out.series, u);
-  write_sample(out, u, 0.0, x0, v0, table_position(p.kappa(), 0.0));
+  write_sample(out, u, t0, x0, v0, table_position(p.kappa(), t0));
   std::int64_t row = 0;
   std::int64_t contact_start = 0;
   std::int64_t previous_run = 0;
@@ -179,6 +181,7 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
   const double x0 = parse_option<double>("--x0", o.x0);
   if (x0 < 0) throw error("--x0 '" + o.x0 + "': the initial gap must be >= 0");
   const double v0 = parse_option<double>("--v0", o.v0);
+  const double t0 = parse_option<double>("--t0", o.t0);
   const units u = parse_units(o);
   if (o.method == "moreau") positive("--h", o.h);
   // Open the files first: an unwritable path fails before any work.
@@ -187,7 +190,8 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
       o.impacts.empty() ? nullptr : std::make_unique<output_file>(o.impacts);
   check_plot_path(o.plot);
   std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
-  const result r = o.method == "moreau" ? simulate_moreau(o, p, t_end, x0, v0, u) : simulate_event(o, p, t_end, x0, v0, u);
+  const result r =
+      o.method == "moreau" ? simulate_moreau(o, p, t0, t_end, x0, v0, u) : simulate_event(o, p, t0, t_end, x0, v0, u);
   if (series_file) {
     series_file->stream() << r.series;
     series_file->commit();
@@ -197,16 +201,26 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
     impacts_file->commit();
   }
   if (figure_file) {
+    std::vector<double> gap(r.ball.size());
+    for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = r.ball[i] - r.table[i];
     double lo = 0, hi = 0;
-    for (double b : r.ball) hi = std::max(hi, b);
-    for (double t : r.table) lo = std::min(lo, t);
-    const double t_last = r.t.empty() ? t_end : r.t.back();
+    for (double b : o.plot_gap ? gap : r.ball) hi = std::max(hi, b);
+    if (!o.plot_gap) {
+      for (double t : r.table) lo = std::min(lo, t);
+    }
+    const double t_first = r.t.empty() ? t0 : r.t.front();
+    const double t_last = r.t.empty() ? t0 + t_end : r.t.back();
     const std::string method = o.method == "moreau" ? "Moreau time-stepping, h = " + o.h : "exact (event-driven)";
     plot::figure f(fmt::format("{}: \u03ba = {}, r = {}", method, kappa_text(o), o.r),
-                   {0, t_last > 0 ? t_last : 1, "t (excitation periods)"},
-                   {lo - 0.05 * (hi - lo + 0.01), hi + 0.05 * (hi - lo + 0.01), "height (2\u03c0\u00b2g/\u03a9\u00b2)"});
-    f.line(r.t, r.table, {0.55, 0.55, 0.55}, 1.2, "table");
-    f.line(r.t, r.ball, {0.1, 0.25, 0.8}, 1.5, "ball");
+                   {t_first, t_last > t_first ? t_last : t_first + 1, "t (excitation periods)"},
+                   {lo - 0.05 * (hi - lo + 1e-9), hi + 0.05 * (hi - lo + 1e-9),
+                    o.plot_gap ? "gap \u03be (2\u03c0\u00b2g/\u03a9\u00b2)" : "height (2\u03c0\u00b2g/\u03a9\u00b2)"});
+    if (o.plot_gap) {
+      f.line(r.t, gap, {0.1, 0.25, 0.8}, 1.5, "gap");
+    } else {
+      f.line(r.t, r.table, {0.55, 0.55, 0.55}, 1.2, "table");
+      f.line(r.t, r.ball, {0.1, 0.25, 0.8}, 1.5, "ball");
+    }
     f.save(figure_file->temporary_path());
     figure_file->commit();
   }

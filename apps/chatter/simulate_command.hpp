@@ -16,6 +16,8 @@ struct simulate_options {
   std::string t_end;
   std::string x0 = "0";
   std::string v0 = "0";
+  std::string t0 = "0";
+  bool plot_gap = false;
   std::string zeno = "resolve";
   std::int64_t samples = 2000;
   std::string out;

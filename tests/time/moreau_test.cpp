@@ -15,7 +15,7 @@ std::vector<double> event_impacts(double kappa, double r, double gap0, double w0
   const zeno_map<double> z{impact_map<double>{parameters<double>(kappa, r)}, zeno_policy::resolve};
   motion<double> m{parameters<double>(kappa, r)};
   std::vector<double> times;
-  simulate_events(m, z, gap0, w0, t_end, [&](const impact_state<double>&, const step_result<double>& s) {
+  simulate_events(m, z, 0.0, gap0, w0, t_end, [&](const impact_state<double>&, const step_result<double>& s) {
     if (s.what == event::flight || s.what == event::stick || s.what == event::grazing) times.push_back(s.state.tau);
   });
   return times;

@@ -15,7 +15,7 @@ TEST(Motion, TouchesTheTableExactlyAtTheImpactsAndNeverBelow) {
   motion<double> m{p};
   std::vector<double> impacts;
   const simulation_counts<double> c =
-      simulate_events(m, z, 0.0, 1.0, 400.0, [&](const impact_state<double>&, const step_result<double>& s) {
+      simulate_events(m, z, 0.0, 0.0, 1.0, 400.0, [&](const impact_state<double>&, const step_result<double>& s) {
         if (s.what == event::flight) impacts.push_back(s.state.tau);
       });
   EXPECT_GT(c.impacts, 100);
@@ -41,7 +41,7 @@ TEST(Motion, FromAnImpactStateItFollowsTheOrbit) {
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
   motion<double> m{p};
   std::vector<double> seen;
-  simulate_events(m, z, 0.0, 1.0, 30.0,
+  simulate_events(m, z, 0.0, 0.0, 1.0, 30.0,
                   [&](const impact_state<double>&, const step_result<double>& s) { seen.push_back(s.state.tau); });
   std::vector<double> orbit;
   iterate_periodic<double>(z, {0.0, 1.0}, static_cast<std::int64_t>(seen.size()),
@@ -66,7 +66,7 @@ TEST(Motion, RestingBallBelowOneGStaysOnTheTable) {
   const parameters<double> p(0.6, 0.8);
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
   motion<double> m{p};
-  const simulation_counts<double> c = simulate_events(m, z, 0.0, 0.0, 10.0, [](const auto&, const auto&) {});
+  const simulation_counts<double> c = simulate_events(m, z, 0.0, 0.0, 0.0, 10.0, [](const auto&, const auto&) {});
   EXPECT_EQ(c.last, event::rest);
   for (const motion_sample<double>& s : m.sample(100, 10.0)) {
     EXPECT_EQ(s.gap, 0.0);

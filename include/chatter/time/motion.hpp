@@ -4,7 +4,7 @@
 // tails and phases of persistent contact (dimensionless: time in periods, xi and
 // heights in units of 2 pi^2 g / Omega^2, velocities in pi g / Omega).
 //
-// simulate_events runs the event-driven motion from a state (xi0, w0) at t = 0 that
+// simulate_events runs the event-driven motion from a state (xi0, w0) at t = t0 that
 // need not be an impact: it lands first (the first root of xi0 + flight), then
 // iterates P under an accumulation policy.
 #include <cmath>
@@ -79,15 +79,19 @@ class motion {
     return out;
   }
 
-  // n + 1 samples evenly spaced on [0, min(until, end())] (n >= 1).
+  // The time at which the motion starts.
+  Real start() const { return segments_.empty() ? Real(0) : segments_.front().t0; }
+
+  // n + 1 samples evenly spaced on [start(), min(until, end())] (n >= 1).
   std::vector<motion_sample<Real>> sample(std::int64_t n, const Real& until) const {
     std::vector<motion_sample<Real>> out;
     if (segments_.empty() || n < 1) return out;
     out.reserve(static_cast<std::size_t>(n + 1));
     std::size_t i = 0;
+    const Real t0 = start();
     const Real t_end = until < end() ? until : end();
     for (std::int64_t j = 0; j <= n; ++j) {
-      const Real t = t_end * Real(j) / Real(n);
+      const Real t = t0 + (t_end - t0) * Real(j) / Real(n);
       while (i + 1 < segments_.size() && segments_[i].t1 < t) ++i;
       out.push_back(at(segments_[i], t));
     }
@@ -122,25 +126,25 @@ landing<Real> first_landing_from_gap(const impact_map<Real>& map, const Real& t,
 }
 
 template <real_number Real, class Observer>
-simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z, const Real& gap0, const Real& w0,
-                                        const Real& t_end, Observer&& observer) {
+simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z, const Real& t0, const Real& gap0,
+                                        const Real& w0, const Real& t_end, Observer&& observer) {
   using std::floor;
   const impact_map<Real>& map = z.map();
   const Real zero(0);
   simulation_counts<Real> counts;
-  impact_state<Real> x{zero, w0};
+  impact_state<Real> x{t0, w0};
   // The map runs on the reduced phase, the whole periods counted apart (as in
   // iterate_periodic): every lift-off from (tau_D, 0) then starts the same flight.
   Real periods(0);
   auto at = [&](const Real& phase) { return Real(periods + phase); };
   if (gap0 > zero) {
-    const landing<Real> l = first_landing_from_gap(map, zero, gap0, w0);
-    m.add({zero, l.s, false, gap0, w0});
-    x = {l.s, l.grazing ? zero : Real(-map.params().r() * l.velocity)};
+    const landing<Real> l = first_landing_from_gap(map, t0, gap0, w0);
+    m.add({t0, t0 + l.s, false, gap0, w0});
+    x = {t0 + l.s, l.grazing ? zero : Real(-map.params().r() * l.velocity)};
     ++counts.impacts;
-    observer(impact_state<Real>{zero, w0}, step_result<Real>{x, l.grazing ? event::grazing : event::flight, l.s, 0});
+    observer(impact_state<Real>{t0, w0}, step_result<Real>{x, l.grazing ? event::grazing : event::flight, l.s, 0});
   } else if (w0 < zero) {
-    x = {zero, Real(-map.params().r() * w0)};  // an impact at t = 0
+    x = {t0, Real(-map.params().r() * w0)};  // an impact at t0
     ++counts.impacts;
   }
   {
