@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
 #include <ostream>
 #include <utility>
 
 #include "chatter/analysis/periodic_orbits.hpp"
+#include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
+#include "output_file.hpp"
 
 namespace chatter::cli {
 
@@ -16,6 +19,7 @@ void setup_periodic(CLI::App& app, periodic_options& o) {
   app.add_option("--kappa", o.kappa, "Give the orbits at this kappa (without: the table of bifurcation values)");
   app.add_option("--orbit", o.orbit, "With --kappa and --from: an orbit of P impacts in M periods (P:M), by Newton's method");
   app.add_option("--from", o.from, "Start TAU,W of --orbit's Newton iteration");
+  app.add_option("--plot", o.plot, "Without --kappa: draw where each stripe n exists and is stable (PNG or SVG)");
   app.add_option("--n-max", o.n_max, "Largest flight time n (1 to 1000)")->check(CLI::Range(1, 1000))->capture_default_str();
   app.footer(
       "Without --kappa: 'n,kappa_sn,kappa_pd,w' - the period-1 orbit with flight time n exists from kappa_sn(n) =\n"
@@ -66,7 +70,20 @@ void run_periodic(const periodic_options& o, std::ostream& out) {
     out << text;
     return;
   }
+  check_plot_path(o.plot);
+  if (!o.plot.empty() && !o.kappa.empty()) throw error("--plot goes with the table (no --kappa)");
   if (o.kappa.empty()) {
+    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+    if (figure_file) {
+      const double last = period_doubling_kappa(o.n_max, r);
+      plot::figure f(fmt::format("stable period-1 orbits with flight time n: kappa_sn(n) to kappa_pd(n), r = {}", o.r),
+                     {0, last * 1.05, "\u03ba"}, {0, o.n_max + 1.0, "flight time n"});
+      for (int n = 1; n <= o.n_max; ++n) {
+        f.line({saddle_node_kappa(n, r), period_doubling_kappa(n, r)}, {double(n), double(n)}, {0.1, 0.25, 0.8}, 4.0);
+      }
+      f.save(figure_file->temporary_path());
+      figure_file->commit();
+    }
     text = "n,kappa_sn,kappa_pd,w\n";
     for (int n = 1; n <= o.n_max; ++n) {
       text += fmt::format("{},{},{},{}\n", n, format_real(saddle_node_kappa(n, r)),

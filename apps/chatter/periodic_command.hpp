@@ -13,6 +13,7 @@ struct periodic_options {
   int n_max = 5;
   std::string orbit;  // P:M, with --from: Newton's method for P^P(x) = x + (M, 0)
   std::string from;   // TAU,W
+  std::string plot;
 };
 
 void setup_periodic(CLI::App& app, periodic_options& options);

@@ -155,6 +155,17 @@ expect_error "simulate t0 nan" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --t0 na
 p2=$("$chatter" periodic --r 0.8 --kappa 1.0908 --orbit 2:2 --from 0.745,0.879 | tail -1)
 [ "$(echo "$p2" | cut -d, -f1 | cut -c1-8)" = "0.744877" ] && pass || fail "period-2 orbit: $p2"
 
+# Figures: created, non-trivial, and PNG.
+"$chatter" bifurcation --kappa 0.5:2:60 --r 0.8 --transient 300 --record 10 --ics 5 --plot "$tmp/d.png" >/dev/null
+"$chatter" simulate --kappa 1.4 --r 0.8 --t-end 20 --plot "$tmp/s.svg" --summary >/dev/null
+"$chatter" orbit --kappa 1.8 --r 0.8 -n 500 --plot "$tmp/o.png" --summary >/dev/null
+"$chatter" periodic --r 0.8 --plot "$tmp/p.png" >/dev/null
+for f in d.png o.png p.png; do
+  [ "$(head -c 4 "$tmp/$f" | od -An -c | tr -d ' ')" = "211PNG" ] && [ "$(wc -c <"$tmp/$f")" -gt 10000 ] && pass || fail "figure $f"
+done
+grep -q '<svg' "$tmp/s.svg" && [ "$(wc -c <"$tmp/s.svg")" -gt 10000 ] && pass || fail "figure s.svg"
+expect_error "periodic plot with kappa" "" periodic --r 0.8 --kappa 1.0 --plot "$tmp/x.png"
+
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 
