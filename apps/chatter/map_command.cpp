@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <istream>
+#include <memory>
 #include <ostream>
 
+#include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
+#include "output_file.hpp"
 
 namespace chatter::cli {
 
@@ -14,6 +17,7 @@ void setup_map(CLI::App& app, map_options& o) {
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
   app.add_flag("--inverse", o.inverse, "Apply the backward map P^-1 instead of P");
   add_precision_option(app, o.precision);
+  app.add_option("--plot", o.plot, "Draw the states (grey) and their images (blue) in the (tau mod 1, w) plane");
   app.footer(
       "Reads states 'tau,w' one per line from standard input (an optional first line 'tau,w' is a header; blank\n"
       "lines are skipped) and writes 'tau,w,tau_next,w_next,event' (with --inverse: tau_prev,w_prev) with the\n"
@@ -48,12 +52,33 @@ std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lin
 void run_map(const map_options& o, std::istream& in, std::ostream& out) {
   with_precision(o.precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
+    check_plot_path(o.plot);
+    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
     const std::vector<impact_state<Real>> states = parse_states<Real>(read_lines(in));
+    std::vector<double> x0, w0, x1, w1;
     std::string text = o.inverse ? "tau,w,tau_prev,w_prev,event\n" : "tau,w,tau_next,w_next,event\n";
     for (const impact_state<Real>& x : states) {
       const step_result<Real> r = o.inverse ? map.backward(x) : map.forward(x);
       text += fmt::format("{},{},{},{},{}\n", format_real(x.tau), format_real(x.w), format_real(r.state.tau),
                           format_real(r.state.w), to_string(r.what));
+      if (figure_file) {
+        x0.push_back(static_cast<double>(reduce_phase(x.tau)));
+        w0.push_back(static_cast<double>(x.w));
+        x1.push_back(static_cast<double>(reduce_phase(r.state.tau)));
+        w1.push_back(static_cast<double>(r.state.w));
+      }
+    }
+    if (figure_file) {
+      double top = 0;
+      for (double w : w0) top = std::max(top, w);
+      for (double w : w1) top = std::max(top, w);
+      plot::figure f(fmt::format("{}: \u03ba = {}, r = {}, {} states", o.inverse ? "P^-1" : "P", o.kappa, o.r,
+                                 states.size()),
+                     {0, 1, "\u03c4 mod 1"}, {-0.02 * (top + 0.01), 1.05 * top + 0.01, "w"});
+      f.points(x0, w0, {0.6, 0.6, 0.6}, 2.0, "states");
+      f.points(x1, w1, {0.1, 0.25, 0.8}, 2.0, "images");
+      f.save(figure_file->temporary_path());
+      figure_file->commit();
     }
     out << text;
   });

@@ -12,6 +12,7 @@ struct map_options {
   std::string r;
   bool inverse = false;
   std::string precision = "double";
+  std::string plot;
 };
 
 void setup_map(CLI::App& app, map_options& options);
