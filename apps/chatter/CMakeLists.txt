@@ -3,6 +3,7 @@ add_executable(chatter_cli
   main.cpp
   bifurcation_command.cpp
   cli_support.cpp
+  lambda_command.cpp
   map_command.cpp
   orbit_command.cpp
   periodic_command.cpp

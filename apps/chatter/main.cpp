@@ -7,6 +7,7 @@
 
 #include "chatter/error.hpp"
 #include "bifurcation_command.hpp"
+#include "lambda_command.hpp"
 #include "map_command.hpp"
 #include "orbit_command.hpp"
 #include "periodic_command.hpp"
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
   setup_orbit(*app.add_subcommand("orbit", "The impact sequence from one state"), orbit);
   bifurcation_options bifurcation;
   setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"), bifurcation);
+  lambda_options lambda;
+  setup_lambda(*app.add_subcommand("lambda", "The lambda-map, its fixed point and the invariant parabola"), lambda);
   periodic_options periodic;
   setup_periodic(*app.add_subcommand("periodic", "Period-1 orbits with integer flight times and their bifurcations"),
                  periodic);
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
+    if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {
