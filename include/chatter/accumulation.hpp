@@ -62,6 +62,10 @@ Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
   using std::sqrt;
   const Real zero(0);
   if (!(x.w > zero)) return zero;
+  // c <= 1 + kappa, so q >= 2 pi kappa w / (1 + kappa)^2: most impacts are refused
+  // here, before the sine and cosine this runs on every step of resolve and stall.
+  const Real q_low = two_pi<Real>() * p.kappa() * x.w / ((1 + p.kappa()) * (1 + p.kappa()));
+  if (!(q_low * q_low < epsilon<Real>())) return zero;
   const Real theta = two_pi<Real>() * reduce_phase(x.tau);
   const Real c = Real(1) + p.kappa() * sin(theta);
   if (!(c > zero)) return zero;
