@@ -1,7 +1,9 @@
 #pragma once
 // Iterating a discrete map: P^k, P^-k and orbits handed impact by impact to an
 // observer. Analyses and I/O consume the dynamics only through this interface.
+#include <cmath>
 #include <concepts>
+#include <type_traits>
 #include <cstdint>
 
 #include "chatter/impact_map.hpp"
@@ -34,6 +36,51 @@ struct orbit_end {
   event last;                // event of the last step (rest or escape if it ended early)
 };
 
+namespace detail {
+
+// The one orbit loop behind iterate and iterate_periodic. With Reduce, the map sees
+// the reduced phase and whole periods are counted apart; observer and result see
+// absolute phases either way.
+template <bool Reduce, real_number Real, class Map, class Observer>
+orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::int64_t steps, Observer&& observer) {
+  using std::floor;
+  Real periods(0);
+  impact_state<Real> x = start;
+  if constexpr (Reduce) {
+    periods = floor(start.tau);
+    x.tau -= periods;
+  }
+  auto absolute = [&](const impact_state<Real>& y) {
+    if constexpr (Reduce) return impact_state<Real>{periods + y.tau, y.w};
+    return y;
+  };
+  event last = event::flight;
+  for (std::int64_t n = 1; n <= steps; ++n) {
+    step_result<Real> r = map(x);
+    last = r.what;
+    if (r.what == event::rest || r.what == event::escape) return {absolute(x), n - 1, last};
+    x = r.state;
+    if constexpr (Reduce) {
+      const Real whole = floor(x.tau);
+      periods += whole;
+      x.tau -= whole;
+      r.state = absolute(x);
+    }
+    if (r.what == event::stuck) {  // the limit of the pure map: every later iterate is x
+      observer(n, r);
+      return {r.state, n, last};
+    }
+    if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
+      if (!observer(n, r)) return {r.state, n, last};
+    } else {
+      observer(n, r);
+    }
+  }
+  return {absolute(x), steps, last};
+}
+
+}  // namespace detail
+
 // Iterates `steps` times, calling observer(n, result) after step n = 1, 2, ...
 // An observer returning bool can end the orbit early by returning false.
 // Rest and escape events return the state unchanged (a rest is a fixed point of
@@ -41,24 +88,8 @@ struct orbit_end {
 // event (accumulation.hpp) ends it at the limit it reports.
 template <real_number Real, class Map, class Observer>
   requires discrete_map<Map, Real>
-orbit_end<Real> iterate(const Map& map, impact_state<Real> x, std::int64_t steps, Observer&& observer) {
-  event last = event::flight;
-  for (std::int64_t n = 1; n <= steps; ++n) {
-    const step_result<Real> r = map(x);
-    last = r.what;
-    if (r.what == event::rest || r.what == event::escape) return {x, n - 1, last};
-    x = r.state;
-    if (r.what == event::stuck) {  // the limit of the pure map: every later iterate is x
-      observer(n, r);
-      return {x, n, last};
-    }
-    if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
-      if (!observer(n, r)) return {x, n, last};
-    } else {
-      observer(n, r);
-    }
-  }
-  return {x, steps, last};
+orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x, std::int64_t steps, Observer&& observer) {
+  return detail::run_orbit<false, Real>(map, x, steps, observer);
 }
 
 template <real_number Real, class Map>
@@ -77,31 +108,7 @@ template <real_number Real, class Map, class Observer>
   requires discrete_map<Map, Real>
 orbit_end<Real> iterate_periodic(const Map& map, const impact_state<Real>& start, std::int64_t steps,
                                  Observer&& observer) {
-  using std::floor;
-  Real periods = floor(start.tau);
-  impact_state<Real> x{start.tau - periods, start.w};
-  auto absolute = [&](const impact_state<Real>& y) { return impact_state<Real>{periods + y.tau, y.w}; };
-  event last = event::flight;
-  for (std::int64_t n = 1; n <= steps; ++n) {
-    step_result<Real> r = map(x);
-    last = r.what;
-    if (r.what == event::rest || r.what == event::escape) return {absolute(x), n - 1, last};
-    x = r.state;
-    const Real whole = floor(x.tau);
-    periods += whole;
-    x.tau -= whole;
-    r.state = absolute(x);
-    if (r.what == event::stuck) {
-      observer(n, r);
-      return {r.state, n, last};
-    }
-    if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
-      if (!observer(n, r)) return {r.state, n, last};
-    } else {
-      observer(n, r);
-    }
-  }
-  return {absolute(x), steps, last};
+  return detail::run_orbit<true, Real>(map, start, steps, observer);
 }
 
 // P^k(x) for k >= 0 and P^-k(x) for k < 0.
