@@ -61,10 +61,9 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
                               "of 2e8 (about 10 GB in memory)",
                               s.kappa.n, s.initial_conditions, s.record, points));
     }
-    check_plot_path(o.plot);
     const bool hdf5 = o.out.size() > 3 && o.out.compare(o.out.size() - 3, 3, ".h5") == 0;
-    std::unique_ptr<output_file> file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
-    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+    std::unique_ptr<output_file> file = open_output(o.out);
+    std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     progress_bar bar("bifurcation");
     const brute_force_diagram<Real> d =
         brute_force(s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
@@ -129,8 +128,7 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
                                  s.initial_conditions, o.zeno),
                      {lo, hi > lo ? hi : lo + 1, "κ"}, {-0.03 * (top + 0.1), top + 0.1, "flight time"});
       f.density(x, y);
-      f.save(figure_file->temporary_path());
-      figure_file->commit();
+      save_figure(f, *figure_file);
     }
     if (file) file->commit();
   });

@@ -83,17 +83,6 @@ Real parse_velocity(std::string_view option, std::string_view text) {
   return w;
 }
 
-// A --plot path must end in .png or .svg.
-inline void check_plot_path(const std::string& path) {
-  auto ends = [&](const char* e) {
-    const std::string x(e);
-    return path.size() >= x.size() && path.compare(path.size() - x.size(), x.size(), x) == 0;
-  };
-  if (!path.empty() && !ends(".png") && !ends(".svg")) {
-    throw error("--plot '" + path + "': the file must end in .png or .svg");
-  }
-}
-
 // Standard input split into lines, '\r' removed.
 std::vector<std::string> read_lines(std::istream& in);
 

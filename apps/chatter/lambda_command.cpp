@@ -26,8 +26,7 @@ void setup_lambda(CLI::App& app, lambda_options& o) {
 
 void run_lambda(const lambda_options& o, std::ostream& out) {
   const double r = parse_r<double>(o.r);
-  check_plot_path(o.plot);
-  std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+  std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   const double inf = lambda_fixed_point(r);
   std::string text;
   if (o.table > 0) {
@@ -59,8 +58,7 @@ void run_lambda(const lambda_options& o, std::ostream& out) {
     fig.line(l, l, {0.6, 0.6, 0.6}, 1.2, "diagonal");
     fig.line(l, f, {0.1, 0.25, 0.8}, 2.0, "f");
     fig.points({inf}, {inf}, {0.8, 0.1, 0.1}, 5.0, "\u03bb\u221e");
-    fig.save(figure_file->temporary_path());
-    figure_file->commit();
+    save_figure(fig, *figure_file);
   }
   out << text;
 }

@@ -52,8 +52,7 @@ std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lin
 void run_map(const map_options& o, std::istream& in, std::ostream& out) {
   with_precision(o.precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
-    check_plot_path(o.plot);
-    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+    std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     const std::vector<impact_state<Real>> states = parse_states<Real>(read_lines(in));
     std::vector<double> x0, w0, x1, w1;
     std::string text = o.inverse ? "tau,w,tau_prev,w_prev,event\n" : "tau,w,tau_next,w_next,event\n";
@@ -77,8 +76,7 @@ void run_map(const map_options& o, std::istream& in, std::ostream& out) {
                      {0, 1, "\u03c4 mod 1"}, {-0.02 * (top + 0.01), 1.05 * top + 0.01, "w"});
       f.points(x0, w0, {0.6, 0.6, 0.6}, 2.0, "states");
       f.points(x1, w1, {0.1, 0.25, 0.8}, 2.0, "images");
-      f.save(figure_file->temporary_path());
-      figure_file->commit();
+      save_figure(f, *figure_file);
     }
     out << text;
   });

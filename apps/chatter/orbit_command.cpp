@@ -39,8 +39,7 @@ void run_orbit(const orbit_options& o, std::ostream& out) {
   with_precision(o.precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
     const impact_state<Real> x0{parse_option<Real>("--tau", o.tau), parse_velocity<Real>("--w", o.w)};
-    check_plot_path(o.plot);
-    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+    std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     std::vector<double> phases, velocities;
     auto keep = [&](const impact_state<Real>& x) {
       if (!figure_file) return;
@@ -56,8 +55,7 @@ void run_orbit(const orbit_options& o, std::ostream& out) {
                                  velocities.size()),
                      {0, 1, "\u03c4 mod 1"}, {-0.02 * (top + 0.01), 1.05 * top + 0.01, "w"});
       f.points(phases, velocities, {0.1, 0.25, 0.8}, 1.5);
-      f.save(figure_file->temporary_path());
-      figure_file->commit();
+      save_figure(f, *figure_file);
     };
     const zeno_map<Real> forward(map, zeno_policy_named(o.zeno));
     auto step = [&](const impact_state<Real>& x) { return o.inverse ? map.backward(x) : forward(x); };

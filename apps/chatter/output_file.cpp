@@ -5,6 +5,7 @@
 #include <random>
 
 #include "chatter/error.hpp"
+#include "chatter/plot/figure.hpp"
 
 namespace chatter::cli {
 
@@ -36,6 +37,25 @@ void output_file::commit() {
   if (!out_) throw error("writing '" + path_ + "' failed");
   std::filesystem::rename(temporary_, path_);
   committed_ = true;
+}
+
+std::unique_ptr<output_file> open_output(const std::string& path) {
+  return path.empty() ? nullptr : std::make_unique<output_file>(path);
+}
+
+std::unique_ptr<output_file> open_figure(const std::string& path) {
+  auto ends = [&](const std::string& e) {
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (!path.empty() && !ends(".png") && !ends(".svg")) {
+    throw error("--plot '" + path + "': the file must end in .png or .svg");
+  }
+  return open_output(path);
+}
+
+void save_figure(const plot::figure& f, output_file& file) {
+  f.save(file.temporary_path());
+  file.commit();
 }
 
 }  // namespace chatter::cli

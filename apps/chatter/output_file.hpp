@@ -4,7 +4,12 @@
 // computation, so an unwritable path is an error before work is done.
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+
+namespace chatter::plot {
+class figure;
+}
 
 namespace chatter::cli {
 
@@ -26,5 +31,14 @@ class output_file {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+// The output file for an option, or none if the option was not given.
+std::unique_ptr<output_file> open_output(const std::string& path);
+
+// The same for --plot, whose path must end in .png or .svg (checked before anything is opened).
+std::unique_ptr<output_file> open_figure(const std::string& path);
+
+// Draws f into the figure file and puts it in place.
+void save_figure(const plot::figure& f, output_file& file);
 
 }  // namespace chatter::cli

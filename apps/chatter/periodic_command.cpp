@@ -53,6 +53,7 @@ int whole(const std::string& text, const std::string& option, int lo, int hi) {
 void run_periodic(const periodic_options& o, std::ostream& out) {
   const double r = parse_r<double>(o.r);
   std::string text;
+  if (!o.plot.empty() && !o.kappa.empty()) throw error("--plot goes with the table (no --kappa)");
   if (!o.orbit.empty() || !o.from.empty()) {
     if (o.orbit.empty() || o.from.empty() || o.kappa.empty()) throw error("--orbit needs --kappa and --from");
     const auto [p_text, m_text] = split_two(o.orbit, ':', "--orbit");
@@ -70,10 +71,8 @@ void run_periodic(const periodic_options& o, std::ostream& out) {
     out << text;
     return;
   }
-  check_plot_path(o.plot);
-  if (!o.plot.empty() && !o.kappa.empty()) throw error("--plot goes with the table (no --kappa)");
   if (o.kappa.empty()) {
-    std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+    std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     if (figure_file) {
       const double last = period_doubling_kappa(o.n_max, r);
       plot::figure f(fmt::format("stable period-1 orbits with flight time n: kappa_sn(n) to kappa_pd(n), r = {}", o.r),
@@ -81,8 +80,7 @@ void run_periodic(const periodic_options& o, std::ostream& out) {
       for (int n = 1; n <= o.n_max; ++n) {
         f.line({saddle_node_kappa(n, r), period_doubling_kappa(n, r)}, {double(n), double(n)}, {0.1, 0.25, 0.8}, 4.0);
       }
-      f.save(figure_file->temporary_path());
-      figure_file->commit();
+      save_figure(f, *figure_file);
     }
     text = "n,kappa_sn,kappa_pd,w\n";
     for (int n = 1; n <= o.n_max; ++n) {

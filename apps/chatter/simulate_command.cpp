@@ -185,11 +185,9 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
   const units u = parse_units(o);
   if (o.method == "moreau") positive("--h", o.h);
   // Open the files first: an unwritable path fails before any work.
-  std::unique_ptr<output_file> series_file = o.out.empty() ? nullptr : std::make_unique<output_file>(o.out);
-  std::unique_ptr<output_file> impacts_file =
-      o.impacts.empty() ? nullptr : std::make_unique<output_file>(o.impacts);
-  check_plot_path(o.plot);
-  std::unique_ptr<output_file> figure_file = o.plot.empty() ? nullptr : std::make_unique<output_file>(o.plot);
+  std::unique_ptr<output_file> series_file = open_output(o.out);
+  std::unique_ptr<output_file> impacts_file = open_output(o.impacts);
+  std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   const result r =
       o.method == "moreau" ? simulate_moreau(o, p, t0, t_end, x0, v0, u) : simulate_event(o, p, t0, t_end, x0, v0, u);
   if (series_file) {
@@ -221,8 +219,7 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
       f.line(r.t, r.table, {0.55, 0.55, 0.55}, 1.2, "table");
       f.line(r.t, r.ball, {0.1, 0.25, 0.8}, 1.5, "ball");
     }
-    f.save(figure_file->temporary_path());
-    figure_file->commit();
+    save_figure(f, *figure_file);
   }
   if (o.summary) {
     out << r.summary;
