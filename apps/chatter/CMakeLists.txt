@@ -3,7 +3,10 @@ add_executable(chatter_cli
   main.cpp
   bifurcation_command.cpp
   cli_support.cpp
+  curve_output.cpp
+  discontinuity_command.cpp
   lambda_command.cpp
+  manifold_command.cpp
   map_command.cpp
   orbit_command.cpp
   periodic_command.cpp

@@ -7,7 +7,9 @@
 
 #include "chatter/error.hpp"
 #include "bifurcation_command.hpp"
+#include "discontinuity_command.hpp"
 #include "lambda_command.hpp"
+#include "manifold_command.hpp"
 #include "map_command.hpp"
 #include "orbit_command.hpp"
 #include "periodic_command.hpp"
@@ -30,6 +32,11 @@ int main(int argc, char** argv) {
   periodic_options periodic;
   setup_periodic(*app.add_subcommand("periodic", "Period-1 orbits with integer flight times and their bifurcations"),
                  periodic);
+  manifold_options manifold;
+  setup_manifold(*app.add_subcommand("manifold", "The invariant manifold from the detachment point (tau_D, 0)"), manifold);
+  discontinuity_options discontinuity;
+  setup_discontinuity(*app.add_subcommand("discontinuity", "The discontinuity sets B^k and F^k and their crossings"),
+                      discontinuity);
   simulate_options simulate;
   setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
                  simulate);
@@ -42,6 +49,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
     if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
+    if (app.got_subcommand("manifold")) run_manifold(manifold, std::cout);
+    if (app.got_subcommand("discontinuity")) run_discontinuity(discontinuity, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

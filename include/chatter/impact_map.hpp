@@ -140,7 +140,7 @@ step_result<Real> impact_map<Real>::forward(const impact_state<Real>& x) const {
   }
   const landing<Real> l = fly(phi, set, x.w, direction::forward);
   if (l.grazing && what == event::flight) what = event::grazing;
-  const Real w_next = l.grazing ? Real(0) : Real(-params_.r() * l.velocity);
+  const Real w_next = l.grazing ? Real(0) : Real(params_.r() * (Real(0) - l.velocity));  // never -0
   return {{start + l.s, w_next}, what, l.s, l.evaluations};
 }
 
@@ -156,7 +156,7 @@ step_result<Real> impact_map<Real>::backward(const impact_state<Real>& x) const 
   const Real v = x.w / params_.r();
   if (!resolves(x.tau, v)) return {x, event::escape, Real(0), 0};
   const landing<Real> l = fly(phi, set, v, direction::backward);
-  const Real w_prev = l.grazing ? Real(0) : Real(-l.velocity);
+  const Real w_prev = l.grazing ? Real(0) : Real(Real(0) - l.velocity);
   return {{x.tau - l.s, w_prev}, l.grazing ? event::grazing : event::flight, l.s, l.evaluations};
 }
 

@@ -61,9 +61,12 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
       break;
     }
     (f.value > Real(0) ? out.lo : out.hi) = x;
-    // Halley's step where its denominator keeps the sign of Newton's, else Newton's.
-    const Real halley = 2 * f.derivative * f.derivative - f.value * f.second_derivative;
-    const bool use_halley = halley > Real(0);
+    // Halley's step where it corrects Newton's by at most a factor 2, else Newton's. Near
+    // an extremum (f' -> 0) Halley's step tends to 2 f'/f'', towards the extremum, not a
+    // root: accepting it there converged onto the top of a flight (found by F^k near A).
+    const Real newton_sq = f.derivative * f.derivative;
+    const Real halley = 2 * newton_sq - f.value * f.second_derivative;
+    const bool use_halley = halley > Real(0) && halley <= 4 * newton_sq;
     Real next = use_halley ? Real(x - 2 * f.value * f.derivative / halley) : Real(x - f.value / f.derivative);
     Real step = abs(next - x);
     // Converged when the error left after this step is below the tolerance, which

@@ -1,0 +1,132 @@
+#include "discontinuity_command.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "chatter/analysis/curve_crossings.hpp"
+#include "chatter/analysis/discontinuity_sets.hpp"
+#include "chatter/analysis/invariant_manifold.hpp"
+#include "chatter/sweep/parallel.hpp"
+#include "cli_support.hpp"
+#include "output_file.hpp"
+
+namespace chatter::cli {
+
+void setup_discontinuity(CLI::App& app, discontinuity_options& o) {
+  app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g, > 1")->required();
+  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  app.add_option("--k", o.k, "Largest k: the sets for k = 1..K (1 to 60)")->check(CLI::Range(1, 60))->capture_default_str();
+  app.add_option("--sets", o.sets, "Which families: B (P^-k of the zero-velocity line), F (P^k of it), or BF")
+      ->check(CLI::IsMember({"B", "F", "BF"}))
+      ->capture_default_str();
+  app.add_option("--manifold-levels", o.manifold_levels,
+                 "Also track the invariant manifold with this many levels (set W in the output; 0: none)")
+      ->check(CLI::Range(0, 400))
+      ->capture_default_str();
+  add_curve_options(app, o.curve, "0.5");
+  add_precision_option(app, o.precision);
+  app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it");
+  app.add_option("--crossings", o.crossings, "Write where each B^j crosses each F^k (the points H) to this CSV file");
+  app.add_option("--plot", o.plot, "Draw the sets in the (tau mod 1, w) plane (PNG or SVG)");
+  app.footer(
+      "Writes 'set,k,branch,s,tau,phase,w': for each set (B, F, and W for the manifold) and k, the tracked points in\n"
+      "order of the seed parameter s (the phase tau in (tau_D, tau_A) of the zero-velocity point, or the manifold's\n"
+      "sigma), split into branches at discontinuities. B^k emanates from (tau_D, 0), F^k from (tau_A, 0) and ends at\n"
+      "P^k(tau_D, 0). --crossings writes 'b_k,f_k,phase,w,s_b,s_f', accurate to the tracking (about step^2).");
+}
+
+void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
+  with_precision(o.precision, [&]<class Real>() {
+    const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
+    if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the sets need a lift-off phase, kappa > 1");
+    const curve_setup setup = parse_curve_options(o.curve);
+    std::unique_ptr<output_file> crossing_file = open_output(o.crossings);
+    std::unique_ptr<output_file> figure_file = open_figure(o.plot);
+    const impact_map<Real> map(p);
+    const bool with_b = o.sets.find('B') != std::string::npos;
+    const bool with_f = o.sets.find('F') != std::string::npos;
+    // Jobs: B^1..B^K, F^1..F^K, then the manifold; each fills its own slot.
+    std::vector<tracked_curve<Real>> b(o.k), f(o.k), w(o.manifold_levels > 0 ? 1 : 0);
+    const std::int64_t jobs = 2 * o.k + static_cast<std::int64_t>(w.size());
+    parallel_for(
+        jobs, thread_count(o.threads),
+        [&](std::int64_t j) {
+          if (j < o.k) {
+            if (with_b) b[j] = discontinuity_set(map, direction::backward, static_cast<int>(j + 1), setup.view, setup.tracking);
+          } else if (j < 2 * o.k) {
+            if (with_f) f[j - o.k] = discontinuity_set(map, direction::forward, static_cast<int>(j - o.k + 1), setup.view, setup.tracking);
+          } else {
+            manifold_settings<Real> s;
+            s.levels = o.manifold_levels;
+            s.view = setup.view;
+            s.tracking = setup.tracking;
+            w[0] = invariant_manifold(map, s);
+          }
+        },
+        [](std::int64_t) {});
+    std::string text = "set,k,branch,s,tau,phase,w\n";
+    for (int k = 1; k <= o.k; ++k) {
+      if (with_b) append_curve_rows(text, fmt::format("B,{},", k), b[k - 1]);
+      if (with_f) append_curve_rows(text, fmt::format("F,{},", k), f[k - 1]);
+    }
+    if (!w.empty()) append_curve_rows(text, "W,0,", w[0]);
+    std::size_t crossing_count = 0;
+    if (crossing_file || figure_file) {
+      std::string rows = "b_k,f_k,phase,w,s_b,s_f\n";
+      std::vector<double> hx, hy;
+      if (with_b && with_f) {
+        for (int j = 1; j <= o.k; ++j) {
+          for (int k = 1; k <= o.k; ++k) {
+            for (const curve_crossing& h : curve_crossings(b[j - 1], f[k - 1], setup.view.w_span)) {
+              rows += fmt::format("{},{},{},{},{},{}\n", j, k, h.phase, h.w, h.s_a, h.s_b);
+              hx.push_back(h.phase - std::floor(h.phase - setup.phase_from));
+              hy.push_back(h.w);
+              ++crossing_count;
+            }
+          }
+        }
+      }
+      if (crossing_file) {
+        crossing_file->stream() << rows;
+        crossing_file->commit();
+      }
+      if (figure_file) {
+        plot::figure fig(fmt::format("discontinuity sets{}{}, k = 1..{}, \u03ba = {}, r = {}", with_b ? " B^k" : "",
+                                     with_f ? " F^k" : "", o.k, o.kappa, o.r),
+                         {setup.phase_from, setup.phase_from + 1, "\u03c4 mod 1"}, {0, setup.view.w_max, "w"});
+        // B^k coloured by k (the paper's Figs. 15-17: B^1 blue, B^2 orange, B^3 green, B^4 red), F^k grey.
+        const std::vector<plot::rgb> palette = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
+                                                {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29},
+                                                {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},   {0.74, 0.74, 0.13},
+                                                {0.09, 0.75, 0.81}};
+        for (int k = 1; k <= o.k; ++k) {
+          if (with_f) add_curve(fig, f[k - 1], {0.6, 0.6, 0.6}, 1.0, setup.phase_from, k == 1 ? "F^k" : "");
+        }
+        for (int k = 1; k <= o.k; ++k) {
+          if (with_b) {
+            add_curve(fig, b[k - 1], palette[static_cast<std::size_t>(k - 1) % palette.size()], 1.0, setup.phase_from,
+                      k <= 4 ? fmt::format("B^{}", k) : "");
+          }
+        }
+        if (!w.empty()) add_curve(fig, w[0], {0, 0, 0}, 1.6, setup.phase_from, "manifold");
+        if (!hx.empty()) fig.points(hx, hy, {0.85, 0.0, 0.0}, 2.5, "B^j \u2229 F^k");
+        save_figure(fig, *figure_file);
+      }
+    }
+    std::int64_t points = 0, jumps = 0;
+    for (const auto* family : {&b, &f, &w}) {
+      for (const auto& c : *family) {
+        points += c.points();
+        jumps += c.jumps;
+      }
+    }
+    std::cerr << fmt::format("discontinuity: {} points, {} discontinuities within the sets{}\n", points, jumps,
+                             crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "");
+    out << text;
+  });
+}
+
+}  // namespace chatter::cli

@@ -1,0 +1,71 @@
+#include "manifold_command.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "chatter/analysis/invariant_manifold.hpp"
+#include "cli_support.hpp"
+#include "output_file.hpp"
+
+namespace chatter::cli {
+
+void setup_manifold(CLI::App& app, manifold_options& o) {
+  app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g, > 1")->required();
+  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  app.add_option("--levels", o.levels, "Backward iterates of the fundamental domain on the invariant parabola (1 to 400)")
+      ->check(CLI::Range(1, 400))
+      ->capture_default_str();
+  app.add_option("--seed-distance", o.seed_distance, "Distance tau_D - tau where the fundamental domain starts")
+      ->capture_default_str();
+  add_curve_options(app, o.curve, "1.5");
+  add_precision_option(app, o.precision);
+  app.add_option("--plot", o.plot, "Draw the manifold in the (tau mod 1, w) plane (PNG or SVG)");
+  app.footer(
+      "Writes 'branch,sigma,level,tau,phase,w': the tracked points in order along the curve, split into branches\n"
+      "where P^-k is discontinuous (a backward flight grazes) or the curve leaves the view. sigma < 0: the invariant\n"
+      "parabola itself near (tau_D, 0); sigma = k + u: P^-k of the parabola point at distance d0 (1 - Theta_inf)^-u.\n"
+      "tau is absolute (the manifold runs back through earlier periods), phase = tau mod 1. A summary goes to stderr.");
+}
+
+void run_manifold(const manifold_options& o, std::ostream& out) {
+  with_precision(o.precision, [&]<class Real>() {
+    const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
+    if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the manifold from (tau_D, 0) needs kappa > 1");
+    const curve_setup setup = parse_curve_options(o.curve);
+    manifold_settings<Real> s;
+    s.levels = o.levels;
+    s.seed_distance = parse_option<Real>("--seed-distance", o.seed_distance);
+    s.view = setup.view;
+    s.tracking = setup.tracking;
+    std::unique_ptr<output_file> figure_file = open_figure(o.plot);
+    const impact_map<Real> map(p);
+    if (!(s.seed_distance > Real(0) && s.seed_distance <= Real(1) / 10)) {
+      throw error("--seed-distance '" + o.seed_distance + "': must lie in (0, 0.1]");
+    }
+    const tracked_curve<Real> c = invariant_manifold(map, s);
+    std::string text = "branch,sigma,level,tau,phase,w\n";
+    for (std::size_t b = 0; b < c.branches.size(); ++b) {
+      for (const curve_point<Real>& q : c.branches[b]) {
+        using std::floor;
+        text += fmt::format("{},{},{},{},{},{}\n", b, format_real(q.s), manifold_parameterisation<Real>::level(q.s),
+                            format_real(q.x.tau), format_real(Real(q.x.tau - floor(q.x.tau))), format_real(q.x.w));
+      }
+    }
+    if (figure_file) {
+      plot::figure f(fmt::format("invariant manifold from (\u03c4D, 0), \u03ba = {}, r = {}: {} backward iterates", o.kappa,
+                                 o.r, o.levels),
+                     {setup.phase_from, setup.phase_from + 1, "\u03c4 mod 1"}, {0, setup.view.w_max, "w"});
+      add_curve(f, c, {0.05, 0.05, 0.05}, 1.0, setup.phase_from, "manifold");
+      const double tau_d = static_cast<double>(map.phases().tau_d);
+      f.points({tau_d - std::floor(tau_d - setup.phase_from)}, {0.0}, {0.85, 0.1, 0.1}, 5.0, "(\u03c4D, 0)");
+      save_figure(f, *figure_file);
+    }
+    std::cerr << fmt::format("manifold: {} branches, {} points, {} discontinuities{}\n", c.branches.size(), c.points(),
+                             c.jumps, c.truncated ? ", truncated at the point budget" : "");
+    out << text;
+  });
+}
+
+}  // namespace chatter::cli
