@@ -28,4 +28,4 @@ target_link_libraries(plot_tests PRIVATE chatter::plot)
 chatter_test(hdf5_tests io/diagram_hdf5_test.cpp)
 target_link_libraries(hdf5_tests PRIVATE chatter::hdf5)
 chatter_test(manifold_tests analysis/curve_tracker_test.cpp analysis/invariant_manifold_test.cpp
-             analysis/discontinuity_sets_test.cpp)
+             analysis/discontinuity_sets_test.cpp analysis/chattering_region_border_test.cpp)

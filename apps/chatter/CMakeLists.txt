@@ -5,6 +5,7 @@ add_executable(chatter_cli
   cli_support.cpp
   curve_output.cpp
   discontinuity_command.cpp
+  icr_command.cpp
   lambda_command.cpp
   manifold_command.cpp
   map_command.cpp

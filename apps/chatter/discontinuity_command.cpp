@@ -105,10 +105,10 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         for (int k = 1; k <= o.k; ++k) {
           if (with_f) add_curve(fig, f[k - 1], {0.6, 0.6, 0.6}, 1.0, setup.phase_from, k == 1 ? "F^k" : "");
         }
-        for (int k = 1; k <= o.k; ++k) {
+        for (int k = o.k; k >= 1; --k) {  // B^1 on top: the higher sets accumulate onto it
           if (with_b) {
-            add_curve(fig, b[k - 1], palette[static_cast<std::size_t>(k - 1) % palette.size()], 1.0, setup.phase_from,
-                      k <= 4 ? fmt::format("B^{}", k) : "");
+            add_curve(fig, b[k - 1], palette[static_cast<std::size_t>(k - 1) % palette.size()], k == 1 ? 1.8 : 1.0,
+                      setup.phase_from, k <= 4 ? fmt::format("B^{}", k) : "");
           }
         }
         if (!w.empty()) add_curve(fig, w[0], {0, 0, 0}, 1.6, setup.phase_from, "manifold");

@@ -8,6 +8,7 @@
 #include "chatter/error.hpp"
 #include "bifurcation_command.hpp"
 #include "discontinuity_command.hpp"
+#include "icr_command.hpp"
 #include "lambda_command.hpp"
 #include "manifold_command.hpp"
 #include "map_command.hpp"
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
   discontinuity_options discontinuity;
   setup_discontinuity(*app.add_subcommand("discontinuity", "The discontinuity sets B^k and F^k and their crossings"),
                       discontinuity);
+  icr_options icr;
+  setup_icr(*app.add_subcommand("icr", "The invariant chattering region: its border, membership, pre-images"), icr);
   simulate_options simulate;
   setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
                  simulate);
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
     if (app.got_subcommand("manifold")) run_manifold(manifold, std::cout);
     if (app.got_subcommand("discontinuity")) run_discontinuity(discontinuity, std::cout);
+    if (app.got_subcommand("icr")) run_icr(icr, std::cin, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

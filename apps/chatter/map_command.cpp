@@ -25,30 +25,6 @@ void setup_map(CLI::App& app, map_options& o) {
       "anything is written.");
 }
 
-namespace {
-
-template <real_number Real>
-std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lines) {
-  std::vector<impact_state<Real>> states;
-  states.reserve(lines.size());
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string_view line = trim(lines[i]);
-    if (line.empty()) continue;
-    if (states.empty() && line == "tau,w") continue;
-    const std::string where = "line " + std::to_string(i + 1);
-    const auto comma = line.find(',');
-    if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos) {
-      throw error(where + ": '" + std::string(line) + "' is not of the form tau,w");
-    }
-    const std::string_view tau_text = trim(line.substr(0, comma));
-    const std::string_view w_text = trim(line.substr(comma + 1));
-    states.push_back({parse_option<Real>(where + ": tau", tau_text), parse_velocity<Real>(where + ": w", w_text)});
-  }
-  return states;
-}
-
-}  // namespace
-
 void run_map(const map_options& o, std::istream& in, std::ostream& out) {
   with_precision(o.precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));

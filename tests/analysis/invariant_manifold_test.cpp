@@ -52,7 +52,7 @@ TEST(InvariantManifold, Fig8BelowKappaHatItIsOneOpenCurve) {
   const manifold_parameterisation<double> at(map, s.seed_distance);
   const double d = s.seed_distance * std::pow(at.contraction(), s.seed_levels);  // 4.7e-6
   EXPECT_NEAR(map.phases().tau_d - first.tau, d, 1e-15);
-  EXPECT_NEAR(first.w, parabola_coefficient(map) * at.lambda_inf() * d * d, 1e-20);
+  EXPECT_NEAR(first.w, parabola_coefficient(map) * at.lambda_inf() * (1 + at.local_slope_mu() * d) * d * d, 1e-20);
 }
 
 TEST(InvariantManifold, Fig9AboveKappaHatItIsPiecewiseClosed) {
@@ -127,6 +127,25 @@ TEST(InvariantManifold, TheSeedDistanceDoesNotMatter) {
   const auto& border = a.branches[0];
   for (std::size_t i = 0; i < border.size(); i += 25) {
     EXPECT_LT(distance_to(b, border[i].x, s.view), 2 * s.tracking.max_step) << i;
+  }
+}
+
+TEST(InvariantManifold, TheLocalManifoldIsSecondOrder) {
+  // Reference: the manifold grown from far closer in, d = 1e-3 (1 - Theta)^40 = 4.7e-6, where
+  // even the bare parabola is off by only ~1e-4 of w, then contracted towards the manifold by
+  // 40 backward steps. The seed at d0 = 1e-3 with the term mu d must match it to O(d0^2)
+  // relative (1e-5 allowed; without mu the error is 3e-2).
+  for (double kappa : {1.2, 1.4, 2.0}) {
+    const impact_map<double> map(parameters<double>(kappa, 0.8));
+    const manifold_parameterisation<double> near(map, 1e-3);
+    const manifold_parameterisation<double> far(map, 1e-3 * std::pow(near.contraction(), 40));
+    for (double u : {0.0, 0.5, 0.9}) {
+      const impact_state<double> b = *far(40 + u);
+      const double d = map.phases().tau_d - b.tau;
+      const double lambda = parabola_lambda(map, b) / near.lambda_inf();
+      EXPECT_NEAR(lambda, 1 + near.local_slope_mu() * d, 1e-5) << kappa << " d " << d;
+      EXPECT_GT(std::abs(lambda - 1), 1e-3) << "the bare parabola would do";
+    }
   }
 }
 

@@ -176,6 +176,39 @@ awk -v l="$l" 'BEGIN { t = 1.5 - sqrt(2.25 - 3 * l); f = -0.8 * (1 - (1 - l) / (
 [ "$("$chatter" lambda --r 0.8 --table 10 | wc -l)" -eq 11 ] && pass || fail "lambda table"
 "$chatter" lambda --r 0.8 --plot "$tmp/l.png" >/dev/null && [ "$(wc -c <"$tmp/l.png")" -gt 10000 ] && pass || fail "lambda plot"
 
+# manifold and discontinuity: the curves, their figures, bad input.
+expect_error "manifold kappa 1" "" manifold --kappa 1 --r 0.8
+expect_error "manifold levels 0" "" manifold --kappa 1.4 --r 0.8 --levels 0
+expect_error "manifold seed distance" "" manifold --kappa 1.4 --r 0.8 --seed-distance 0
+expect_error "manifold w-max" "" manifold --kappa 1.4 --r 0.8 --w-max -1
+expect_error "manifold step" "" manifold --kappa 1.4 --r 0.8 --step 1
+expect_error "manifold plot extension" "" manifold --kappa 1.4 --r 0.8 --plot "$tmp/m.pdf"
+[ ! -e "$tmp/m.pdf" ] && pass || fail "manifold wrote a figure on bad input"
+"$chatter" manifold --kappa 1.4 --r 0.8 --levels 52 --plot "$tmp/m.png" >"$tmp/m.csv" 2>"$tmp/m.err" && pass || fail "manifold run"
+[ "$(head -1 "$tmp/m.csv")" = "branch,sigma,level,tau,phase,w" ] && pass || fail "manifold header"
+# Branch 0 runs from (tau_D, 0) back to the zero-velocity line in the previous lift-off phase.
+awk -F, 'NR > 1 && $1 == 0 { last = $0; n++ } END { split(last, f, ","); exit !(n > 500 && f[6] < 1e-5 && f[4] < 0 && f[5] > 0.6266 && f[5] < 0.8734) }' "$tmp/m.csv" && pass || fail "manifold border"
+grep -q "discontinuities" "$tmp/m.err" && [ "$(wc -c <"$tmp/m.png")" -gt 10000 ] && pass || fail "manifold summary and plot"
+expect_error "discontinuity k 0" "" discontinuity --kappa 1.25 --r 0.8 --k 0
+expect_error "discontinuity sets" "" discontinuity --kappa 1.25 --r 0.8 --sets X
+expect_error "discontinuity kappa below one" "" discontinuity --kappa 0.9 --r 0.8
+"$chatter" discontinuity --kappa 1.2 --r 0.8 --k 10 --crossings "$tmp/h12.csv" >"$tmp/d12.csv" 2>/dev/null && pass || fail "discontinuity 1.2"
+[ "$(wc -l <"$tmp/h12.csv")" -eq 1 ] && pass || fail "B and F cross below kappa_hat: $(wc -l <"$tmp/h12.csv")"
+"$chatter" discontinuity --kappa 1.25 --r 0.8 --k 10 --crossings "$tmp/h.csv" --plot "$tmp/d.png" >"$tmp/d.csv" 2>/dev/null && pass || fail "discontinuity 1.25"
+[ "$(wc -l <"$tmp/h.csv")" -gt 10 ] && [ "$(head -1 "$tmp/h.csv")" = "b_k,f_k,phase,w,s_b,s_f" ] && pass || fail "crossings above kappa_hat"
+[ "$(cut -d, -f1 "$tmp/d.csv" | sort -u | tr '\n' ' ')" = "B F set " ] && pass || fail "discontinuity sets column"
+"$chatter" discontinuity --kappa 1.25 --r 0.8 --k 10 --threads 1 2>/dev/null | cmp -s - "$tmp/d.csv" && pass || fail "discontinuity depends on threads"
+
+# icr: the border, membership by border and by dynamics, pre-images, bad input.
+expect_error "icr below kappa_hat" "" icr --kappa 1.1 --r 0.8 --levels 40
+expect_error "icr test and preimages" "0,0.1\n" icr --kappa 1.4 --r 0.8 --test --preimages 1
+expect_error "icr grid" "" icr --kappa 1.4 --r 0.8 --preimages 1 --grid 10
+expect_error "icr bad state" "0,-1\n" icr --kappa 1.4 --r 0.8 --test
+"$chatter" icr --kappa 1.4 --r 0.8 >"$tmp/icr.csv" 2>"$tmp/icr.err" && grep -q "tau_C = -0.2503" "$tmp/icr.err" && [ "$(head -1 "$tmp/icr.csv")" = "tau,phase,w" ] && pass || fail "icr border: $(cat "$tmp/icr.err")"
+printf 'tau,w\n0.1,0.05\n0.1,0.5\n0.3,0.05\n' | "$chatter" icr --kappa 1.4 --r 0.8 --test 2>/dev/null >"$tmp/icr-test.csv"
+[ "$(cut -d, -f3,4 "$tmp/icr-test.csv" | tr '\n' ' ')" = "border,dynamic 1,1 0,0 1,1 " ] && pass || fail "icr test: $(cat "$tmp/icr-test.csv")"
+"$chatter" icr --kappa 1.4 --r 0.8 --preimages 1 --grid 40x20 --plot "$tmp/icr.png" 2>/dev/null >"$tmp/icr-grid.csv" && [ "$(wc -l <"$tmp/icr-grid.csv")" -eq 801 ] && [ "$(wc -c <"$tmp/icr.png")" -gt 10000 ] && pass || fail "icr grid"
+
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 

@@ -42,6 +42,7 @@ struct tracking_settings {
   double min_step = 2e-5;   // segments shorter than this are not refined for their angle
   int initial_points = 64;  // uniform samples of [s0, s1] before refinement
   std::int64_t max_points = 4'000'000;  // a budget: beyond it refinement stops (truncated)
+  bool first_branch_only = false;  // stop at the first break (the border of a region, say)
 };
 
 template <real_number Real>
@@ -88,9 +89,10 @@ class curve_tracker {
                          : Real(s0 + (s1 - s0) * Real(i) / Real(settings_.initial_points - 1));
       sample b = evaluate(s);
       refine(a, b, 0);
+      if (done_) break;
       a = b;
     }
-    close_branch();
+    if (!done_) close_branch();
     return std::move(curve_);
   }
 
@@ -133,7 +135,10 @@ class curve_tracker {
     if (a.x) current_.push_back({a.s, *a.x});
   }
   void close_branch() {
-    if (current_.size() >= 2) curve_.branches.push_back(std::move(current_));
+    if (current_.size() >= 2) {
+      curve_.branches.push_back(std::move(current_));
+      done_ = settings_.first_branch_only;
+    }
     current_.clear();
   }
   void split_before(const sample& b) {
@@ -149,7 +154,7 @@ class curve_tracker {
 
   // Emits the points of (a, b], refined; a has been emitted (or is missing).
   void refine(const sample& a, const sample& b, int depth) {
-    if (!a.x && !b.x) return;
+    if (done_ || (!a.x && !b.x)) return;
     const Real mid = (a.s + b.s) / 2;
     const bool at_resolution = depth >= max_depth_ || !(a.s < mid && mid < b.s);
     if (!a.x || !b.x) {  // the edge of the image's domain lies in between
@@ -187,6 +192,7 @@ class curve_tracker {
   tracked_curve<Real> curve_;
   std::vector<curve_point<Real>> current_;
   std::int64_t emitted_ = 0;
+  bool done_ = false;
 };
 
 }  // namespace detail

@@ -1,0 +1,120 @@
+#pragma once
+// How many impacts an orbit makes before it enters the invariant chattering region: 0 for a
+// state in the ICR, j for a state in P^-j(ICR) but in no earlier pre-image (Fig. 11). The
+// return number R of the detachment trajectory is this index of its first impact P(tau_D, 0).
+//
+// One pass, no re-runs: follow the exact map (zeno resolve) from x to its first accumulation
+// tau_inf. Every state x_j before it has that accumulation ahead, so x_j is in the ICR iff its
+// next detachment instant is >= tau_inf (chattering_region.hpp); next detachment is
+// non-decreasing along the orbit, so the entry is the first state after the last detachment
+// instant before tau_inf. "Not within max_index" is exact as well: once the first state of the
+// current block of states (those sharing a next detachment instant) has index > max_index,
+// none before it was in the ICR.
+#include <cstdint>
+#include <vector>
+#include <string_view>
+
+#include "chatter/accumulation.hpp"
+#include "chatter/analysis/chattering_region.hpp"
+#include "chatter/iterate.hpp"
+#include "chatter/sweep/parallel.hpp"
+
+namespace chatter {
+
+enum class entry_status {
+  entered,     // the orbit enters the ICR at index <= max_index
+  not_within,  // it does not enter by max_index
+  undecided,   // stopped first: escape, the safety cap, or the caller's observer
+};
+
+constexpr std::string_view to_string(entry_status s) {
+  switch (s) {
+    case entry_status::entered: return "entered";
+    case entry_status::not_within: return "not-within";
+    case entry_status::undecided: return "undecided";
+  }
+  return "?";
+}
+
+template <real_number Real>
+struct chattering_entry_result {
+  entry_status status = entry_status::undecided;
+  std::int64_t index = -1;   // entered: impacts from x before the first state in the ICR
+  Real tau_inf{};            // entered or not_within: the first accumulation point (if reached)
+  std::int64_t impacts = 0;  // explicit impacts computed
+};
+
+// Impacts allowed past max_index before giving up: one chattering episode takes about
+// (bits / 2) ln 2 / (-ln r) explicit impacts before its tail is summed, a few thousand at
+// most even for MPFR with hundreds of digits at r = 0.95.
+inline constexpr std::int64_t entry_safety_impacts = 1000000;
+
+// on_impact(n, x_n) -> bool sees every explicit impact and may stop the orbit (undecided).
+template <real_number Real, class OnImpact>
+chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, const impact_state<Real>& x,
+                                               std::int64_t max_index, OnImpact&& on_impact) {
+  if (!map.phases().lifts_off) throw error("chattering entry: needs kappa > 1 (a detachment phase)");
+  if (max_index < 0) throw error("chattering entry: the largest index must be >= 0");
+  const phase_geometry<Real>& g = map.phases();
+  chattering_entry_result<Real> out;
+  std::int64_t block = next_detachment_index(g, x.tau);  // next detachment of the latest state
+  std::int64_t first_of_block = 0;
+  impact_state<Real> previous = x;
+  const zeno_map<Real> z{map, zeno_policy::resolve};
+  iterate_periodic<Real>(z, x, max_index + 1 + entry_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
+    if (s.what == event::accumulation || s.what == event::stick) {
+      // A stick is a rest from a state with w = 0 (a grazing landing, or x itself).
+      out.tau_inf = s.what == event::stick ? previous.tau : s.state.tau;
+      if (out.tau_inf > g.tau_d + Real(block)) return false;  // a tail past tau_D: undecided
+      out.index = first_of_block;
+      out.status = first_of_block <= max_index ? entry_status::entered : entry_status::not_within;
+      return false;
+    }
+    out.impacts = n;
+    previous = s.state;
+    const std::int64_t k = next_detachment_index(g, s.state.tau);
+    if (k != block) {
+      block = k;
+      first_of_block = n;
+    }
+    if (first_of_block > max_index) {
+      out.status = entry_status::not_within;
+      return false;
+    }
+    return static_cast<bool>(on_impact(n, s.state));
+  });
+  return out;
+}
+
+template <real_number Real>
+chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, const impact_state<Real>& x,
+                                               std::int64_t max_index) {
+  return chattering_entry(map, x, max_index, [](std::int64_t, const impact_state<Real>&) { return true; });
+}
+
+// The entry index on a grid of states: nx phases from phase_lo (cell centres, one period
+// wide at most) times ny velocities in (0, w_max]; -1 where the orbit does not enter by
+// max_index (or is undecided). Row-major from the lowest w; bit-identical for any threads.
+template <real_number Real>
+std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, double phase_hi, double w_max, int nx,
+                                  int ny, int max_index, unsigned threads) {
+  if (nx < 1 || ny < 1) throw error("entry index grid: at least one cell each way");
+  if (!(phase_hi > phase_lo && phase_hi - phase_lo <= 1 && w_max > 0)) {
+    throw error("entry index grid: phases must span (0, 1] periods and w_max must be > 0");
+  }
+  std::vector<int> out(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
+  parallel_for(
+      ny, threads,
+      [&](std::int64_t j) {
+        for (int i = 0; i < nx; ++i) {
+          const impact_state<Real> x{Real(phase_lo + (phase_hi - phase_lo) * (i + 0.5) / nx),
+                                     Real(w_max * (static_cast<double>(j) + 0.5) / ny)};
+          const chattering_entry_result<Real> e = chattering_entry(map, x, max_index);
+          if (e.status == entry_status::entered) out[static_cast<std::size_t>(j) * nx + i] = static_cast<int>(e.index);
+        }
+      },
+      [](std::int64_t) {});
+  return out;
+}
+
+}  // namespace chatter
