@@ -116,15 +116,19 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         save_figure(fig, *figure_file);
       }
     }
-    std::int64_t points = 0, jumps = 0;
+    std::int64_t points = 0, jumps = 0, truncated = 0;
     for (const auto* family : {&b, &f, &w}) {
       for (const auto& c : *family) {
         points += c.points();
         jumps += c.jumps;
+        truncated += c.truncated ? 1 : 0;
       }
     }
-    std::cerr << fmt::format("discontinuity: {} points, {} discontinuities within the sets{}\n", points, jumps,
-                             crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "");
+    std::cerr << fmt::format("discontinuity: {} points, {} discontinuities within the sets{}{}\n", points, jumps,
+                             crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "",
+                             truncated > 0 ? fmt::format("; {} curves reached the point budget and are coarser than "
+                                                         "--step (lower --w-max or --k)", truncated)
+                                           : "");
     out << text;
   });
 }
