@@ -16,8 +16,10 @@ namespace chatter::cli {
 
 struct curve_options {
   std::string w_max = "1.5";
+  std::string w_min = "0";
   std::string step = "2e-3";
   std::string phase_from = "0";
+  std::string phase_span = "1";
 };
 
 void add_curve_options(CLI::App& app, curve_options& o, const char* w_max_default);
@@ -26,7 +28,9 @@ void add_curve_options(CLI::App& app, curve_options& o, const char* w_max_defaul
 struct curve_setup {
   curve_view view;
   tracking_settings tracking;
-  double phase_from;
+  double phase_from;  // the figure: phases [phase_from, phase_from + phase_span), w in [w_min, view.w_max]
+  double phase_span;
+  double w_min;
 };
 curve_setup parse_curve_options(const curve_options& o);
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -19,6 +20,7 @@ void setup_discontinuity(CLI::App& app, discontinuity_options& o) {
   app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g, > 1")->required();
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
   app.add_option("--k", o.k, "Largest k: the sets for k = 1..K (1 to 60)")->check(CLI::Range(1, 60))->capture_default_str();
+  app.add_option("--k-f", o.k_f, "Largest k of F^k if it differs from --k (1 to 60)")->check(CLI::Range(1, 60));
   app.add_option("--sets", o.sets, "Which families: B (P^-k of the zero-velocity line), F (P^k of it), or BF")
       ->check(CLI::IsMember({"B", "F", "BF"}))
       ->capture_default_str();
@@ -48,15 +50,17 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
     const impact_map<Real> map(p);
     const bool with_b = o.sets.find('B') != std::string::npos;
     const bool with_f = o.sets.find('F') != std::string::npos;
+    const int k_f = o.k_f > 0 ? o.k_f : o.k;
+    if (o.k_f > 0 && !with_f) throw error("--k-f goes with --sets F or BF");
     // Jobs: B^1..B^K, F^1..F^K, then the manifold; each fills its own slot.
-    std::vector<tracked_curve<Real>> b(o.k), f(o.k), w(o.manifold_levels > 0 ? 1 : 0);
-    const std::int64_t jobs = 2 * o.k + static_cast<std::int64_t>(w.size());
+    std::vector<tracked_curve<Real>> b(o.k), f(k_f), w(o.manifold_levels > 0 ? 1 : 0);
+    const std::int64_t jobs = o.k + k_f + static_cast<std::int64_t>(w.size());
     parallel_for(
         jobs, thread_count(o.threads),
         [&](std::int64_t j) {
           if (j < o.k) {
             if (with_b) b[j] = discontinuity_set(map, direction::backward, static_cast<int>(j + 1), setup.view, setup.tracking);
-          } else if (j < 2 * o.k) {
+          } else if (j < o.k + k_f) {
             if (with_f) f[j - o.k] = discontinuity_set(map, direction::forward, static_cast<int>(j - o.k + 1), setup.view, setup.tracking);
           } else {
             manifold_settings<Real> s;
@@ -68,9 +72,9 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         },
         [](std::int64_t) {});
     std::string text = "set,k,branch,s,tau,phase,w\n";
-    for (int k = 1; k <= o.k; ++k) {
-      if (with_b) append_curve_rows(text, fmt::format("B,{},", k), b[k - 1]);
-      if (with_f) append_curve_rows(text, fmt::format("F,{},", k), f[k - 1]);
+    for (int k = 1; k <= std::max(o.k, k_f); ++k) {
+      if (with_b && k <= o.k) append_curve_rows(text, fmt::format("B,{},", k), b[k - 1]);
+      if (with_f && k <= k_f) append_curve_rows(text, fmt::format("F,{},", k), f[k - 1]);
     }
     if (!w.empty()) append_curve_rows(text, "W,0,", w[0]);
     std::size_t crossing_count = 0;
@@ -79,7 +83,7 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
       std::vector<double> hx, hy;
       if (with_b && with_f) {
         for (int j = 1; j <= o.k; ++j) {
-          for (int k = 1; k <= o.k; ++k) {
+          for (int k = 1; k <= k_f; ++k) {
             for (const curve_crossing& h : curve_crossings(b[j - 1], f[k - 1], setup.view.w_span)) {
               rows += fmt::format("{},{},{},{},{},{}\n", j, k, h.phase, h.w, h.s_a, h.s_b);
               hx.push_back(h.phase - std::floor(h.phase - setup.phase_from));
@@ -94,16 +98,17 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         crossing_file->commit();
       }
       if (figure_file) {
-        plot::figure fig(fmt::format("discontinuity sets{}{}, k = 1..{}, \u03ba = {}, r = {}", with_b ? " B^k" : "",
-                                     with_f ? " F^k" : "", o.k, o.kappa, o.r),
-                         {setup.phase_from, setup.phase_from + 1, "\u03c4 mod 1"}, {0, setup.view.w_max, "w"});
+        const std::string f_range = k_f == o.k ? "" : k_f == 1 ? " (F^1 only)" : fmt::format(" (F: k = 1..{})", k_f);
+        plot::figure fig(fmt::format("discontinuity sets{}{}, k = 1..{}{}, \u03ba = {}, r = {}", with_b ? " B^k" : "",
+                                     with_f ? " F^k" : "", o.k, f_range, o.kappa, o.r),
+                         {setup.phase_from, setup.phase_from + setup.phase_span, "\u03c4 mod 1"}, {setup.w_min, setup.view.w_max, "w"});
         // B^k coloured by k (the paper's Figs. 15-17: B^1 blue, B^2 orange, B^3 green, B^4 red), F^k grey.
         const std::vector<plot::rgb> palette = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
                                                 {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29},
                                                 {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},   {0.74, 0.74, 0.13},
                                                 {0.09, 0.75, 0.81}};
-        for (int k = 1; k <= o.k; ++k) {
-          if (with_f) add_curve(fig, f[k - 1], {0.6, 0.6, 0.6}, 1.0, setup.phase_from, k == 1 ? "F^k" : "");
+        for (int k = 1; k <= k_f; ++k) {
+          if (with_f) add_curve(fig, f[k - 1], {0.6, 0.6, 0.6}, 1.0, setup.phase_from, k == 1 ? (k_f == 1 ? "F^1" : "F^k") : "");
         }
         for (int k = o.k; k >= 1; --k) {  // B^1 on top: the higher sets accumulate onto it
           if (with_b) {

@@ -13,6 +13,7 @@ struct discontinuity_options {
   std::string kappa;
   std::string r;
   int k = 10;
+  int k_f = 0;  // 0: as k
   std::string sets = "BF";
   int manifold_levels = 0;
   curve_options curve;

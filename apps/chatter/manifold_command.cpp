@@ -56,7 +56,7 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
     if (figure_file) {
       plot::figure f(fmt::format("invariant manifold from (\u03c4D, 0), \u03ba = {}, r = {}: {} backward iterates", o.kappa,
                                  o.r, o.levels),
-                     {setup.phase_from, setup.phase_from + 1, "\u03c4 mod 1"}, {0, setup.view.w_max, "w"});
+                     {setup.phase_from, setup.phase_from + setup.phase_span, "\u03c4 mod 1"}, {setup.w_min, setup.view.w_max, "w"});
       add_curve(f, c, {0.05, 0.05, 0.05}, 1.0, setup.phase_from, "manifold");
       const double tau_d = static_cast<double>(map.phases().tau_d);
       f.points({tau_d - std::floor(tau_d - setup.phase_from)}, {0.0}, {0.85, 0.1, 0.1}, 5.0, "(\u03c4D, 0)");
