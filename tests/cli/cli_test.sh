@@ -195,7 +195,7 @@ expect_error "discontinuity kappa below one" "" discontinuity --kappa 0.9 --r 0.
 expect_error "discontinuity phase span" "" discontinuity --kappa 2 --r 0.8 --k 2 --phase-span 2
 expect_error "discontinuity w-min above w-max" "" discontinuity --kappa 2 --r 0.8 --k 2 --w-min 2 --w-max 1
 expect_error "discontinuity k-f without F" "" discontinuity --kappa 2 --r 0.8 --k 2 --sets B --k-f 1
-"$chatter" discontinuity --kappa 2 --r 0.8 --k 4 --k-f 1 --crossings "$tmp/h2.csv" 2>/dev/null | awk -F, 'NR > 1 { s[$1 "," $2] = 1 } END { exit !(("F,1" in s) && !("F,2" in s) && ("B,4" in s)) }' && pass || fail "discontinuity --k-f"
+"$chatter" discontinuity --kappa 2 --r 0.8 --k 4 --k-f 1 --w-max 2 --crossings "$tmp/h2.csv" 2>/dev/null | awk -F, 'NR > 1 { s[$1 "," $2] = 1 } END { exit !(("F,1" in s) && !("F,2" in s) && ("B,4" in s)) }' && pass || fail "discontinuity --k-f"
 # H_1 = B^1 n F^1 at kappa = 2 (Fig. 15): one crossing, at (0.2734, 0.8079).
 awk -F, '$1 == 1 && $2 == 1 { n++; if ($3 > 0.273 && $3 < 0.2738 && $4 > 0.807 && $4 < 0.8085) ok = 1 } END { exit !(n == 1 && ok) }' "$tmp/h2.csv" && pass || fail "H_1: $(grep '^1,1,' "$tmp/h2.csv")"
 "$chatter" discontinuity --kappa 1.2 --r 0.8 --k 10 --crossings "$tmp/h12.csv" >"$tmp/d12.csv" 2>/dev/null && pass || fail "discontinuity 1.2"
