@@ -7,5 +7,6 @@ template class impact_map<double>;
 template class impact_map<long double>;
 template class impact_map<quad>;
 template class impact_map<mpfr50>;
+template class impact_map<mpfr_dynamic>;
 
 }  // namespace chatter

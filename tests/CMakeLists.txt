@@ -17,6 +17,8 @@ chatter_test(time_tests time/moreau_test.cpp time/motion_test.cpp)
 chatter_test(analysis_tests analysis_brute_force_test.cpp analysis_periodic_orbits_test.cpp analysis_lambda_map_test.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(analysis_tests PRIVATE Threads::Threads)
+chatter_test(analysis_return_tests analysis_return_number_test.cpp analysis_threshold_test.cpp)
+target_link_libraries(analysis_return_tests PRIVATE Threads::Threads)
 chatter_test(io_tests io/real_text_test.cpp)
 
 add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:chatter_cli>)

@@ -46,10 +46,14 @@ constexpr std::string_view to_string(zeno_policy p) {
 // smallest normal number, but no lower than quad's (about 1e-4932). MPFR's
 // exponent range reaches 2^-(2^30), which a decay by r per impact would need
 // billions of impacts to reach.
+// (quad's smallest normal number is 2^-16382, made here with ldexp: Boost 1.74's generic
+// float128 -> MPFR conversion is not thread-safe, which made parallel sweeps in run-time
+// MPFR precision non-deterministic.)
 template <real_number Real>
 Real underflow_level() {
+  using std::ldexp;
   const Real own = std::numeric_limits<Real>::min();
-  const Real floor_ = Real(std::numeric_limits<quad>::min());
+  const Real floor_ = ldexp(Real(1), std::numeric_limits<quad>::min_exponent - 1);
   return own > floor_ ? own : floor_;
 }
 

@@ -22,5 +22,6 @@ extern template class impact_map<double>;
 extern template class impact_map<long double>;
 extern template class impact_map<quad>;
 extern template class impact_map<mpfr50>;
+extern template class impact_map<mpfr_dynamic>;
 
 }  // namespace chatter

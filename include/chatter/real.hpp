@@ -10,8 +10,18 @@
 
 namespace chatter {
 
+// Types whose precision is chosen at run time (MPFR with mpfr_float_backend<0>):
+// std::numeric_limits is not specialised for them, and their precision is a
+// default that each thread must set before it makes values (real_types.hpp
+// specialises this with bits(), digits10() and set_digits10()).
 template <class T>
-concept real_number = std::numeric_limits<T>::is_specialized && !std::numeric_limits<T>::is_integer &&
+struct runtime_precision {
+  static constexpr bool value = false;
+};
+
+template <class T>
+concept real_number = (std::numeric_limits<T>::is_specialized || runtime_precision<T>::value) &&
+                      !std::numeric_limits<T>::is_integer &&
                       requires(T a, T b) {
                         { a + b } -> std::convertible_to<T>;
                         { a * b } -> std::convertible_to<T>;
@@ -33,7 +43,11 @@ Real two_pi() {
 // current default precision.
 template <real_number Real>
 int precision_bits() {
-  return std::numeric_limits<Real>::digits;
+  if constexpr (runtime_precision<Real>::value) {
+    return runtime_precision<Real>::bits();
+  } else {
+    return std::numeric_limits<Real>::digits;
+  }
 }
 
 template <real_number Real>
@@ -44,7 +58,11 @@ Real epsilon() {
 // Significant decimal digits that round-trip the type (17 for double).
 template <real_number Real>
 int round_trip_digits() {
-  return std::numeric_limits<Real>::max_digits10;
+  if constexpr (runtime_precision<Real>::value) {
+    return runtime_precision<Real>::digits10() + 3;  // as max_digits10 of the fixed MPFR types
+  } else {
+    return std::numeric_limits<Real>::max_digits10;
+  }
 }
 
 template <real_number Real>

@@ -97,6 +97,12 @@ mpfr50 parse_real<mpfr50>(std::string_view text) {
 }
 
 template <>
+mpfr_dynamic parse_real<mpfr_dynamic>(std::string_view text) {
+  check_syntax(text);
+  return checked_range(mpfr_dynamic(std::string(text)), text);
+}
+
+template <>
 std::string format_real<double>(const double& x) {
   return fmt::format("{:.17g}", x);
 }
@@ -114,6 +120,15 @@ std::string format_real<quad>(const quad& x) {
 template <>
 std::string format_real<mpfr50>(const mpfr50& x) {
   return x.str(round_trip_digits<mpfr50>(), std::ios_base::fmtflags{});
+}
+
+}  // namespace chatter
+
+namespace chatter {
+
+template <>
+std::string format_real<mpfr_dynamic>(const mpfr_dynamic& x) {
+  return x.str(round_trip_digits<mpfr_dynamic>(), std::ios_base::fmtflags{});
 }
 
 }  // namespace chatter

@@ -1,0 +1,203 @@
+#pragma once
+// The return number R of the paper's section 5 (Fig. 12), with its reliability.
+//
+// Definition. The detachment trajectory starts from the lift-off (tau_D, 0); x_1 = P(tau_D, 0)
+// is its first impact, x_2, x_3, ... the next ones. R is the number of impacts prior to
+// entering the invariant chattering region (chattering_region.hpp): R = j0 - 1 for the first
+// index j0 with x_j0 in the ICR. R = 0 when the trajectory chatters directly (kappa < kappa_hat).
+// Once it has entered, the ball comes to rest at an accumulation point tau_inf, lifts off at
+// the next detachment instant at or after tau_inf and repeats: a periodic motion with repeated
+// chattering whose period, in excitation periods, is that instant minus tau_D.
+//
+// Computation, without re-running the orbit from every x_j: follow the exact map (zeno
+// resolve) from (tau_D, 0) to its first accumulation at tau_inf, after impact m. Every x_j with
+// j <= m has that same accumulation ahead, so x_j is in the ICR iff its next detachment
+// instant is >= tau_inf; next detachment is non-decreasing in tau, so j0 is the first impact
+// after the last detachment instant before tau_inf. "No return within R_max" is decided
+// exactly, too: once an impact falls after the detachment instant that follows x_(R_max + 1),
+// that impact was not in the ICR, nor any before it.
+//
+// Reliability. The detachment trajectory is chaotic before it returns (0.1 to 0.5 decimal
+// digits lost per impact at r = 0.8), so an R computed in one precision is often not the
+// true R. return_number<Low, High> computes the orbit in two precisions from the same binary
+// kappa and r, compares them impact by impact and calls the low R converged iff
+//   - every impact of the high orbit up to the low one's return agrees with the low one
+//     within tol = sqrt(epsilon of Low) in tau (periods) and in w (velocity units
+//     of order one), and
+//   - both reach the same outcome: the same R and tau_inf within tol (or both no return).
+// The high orbit is stopped as soon as the two part beyond tol (unconverged), so it costs
+// only the impacts over which the low one is still right (tens to a few hundred).
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "chatter/accumulation.hpp"
+#include "chatter/analysis/chattering_region.hpp"
+#include "chatter/error.hpp"
+#include "chatter/impact_map.hpp"
+#include "chatter/iterate.hpp"
+#include "chatter/real_types.hpp"
+#include "chatter/sweep/grid.hpp"
+#include "chatter/sweep/parallel.hpp"
+
+namespace chatter {
+
+enum class return_status {
+  returned,   // entered the ICR after R <= R_max impacts
+  no_return,  // none of x_1 .. x_(R_max + 1) is in the ICR
+  undecided,  // stopped before deciding (escape, the safety cap, or the caller's observer)
+};
+
+constexpr std::string_view to_string(return_status s) {
+  switch (s) {
+    case return_status::returned: return "returned";
+    case return_status::no_return: return "no-return";
+    case return_status::undecided: return "undecided";
+  }
+  return "?";
+}
+
+template <real_number Real>
+struct detachment_return {
+  return_status status = return_status::undecided;
+  std::int64_t R = -1;       // returned: impacts before the first one in the ICR
+  Real tau_inf{};            // returned: the first accumulation point (the orbit starts at tau_D in [0, 1))
+  std::int64_t period = 0;   // returned: excitation periods of the periodic motion with repeated chattering
+  std::int64_t impacts = 0;  // explicit impacts computed
+};
+
+// Impacts allowed after x_(R_max + 1) before giving up (undecided): the chattering within one
+// period takes about (bits / 2) ln 2 / (-ln r) explicit impacts before its tail is summed, a
+// few thousand at most even for MPFR with hundreds of digits at r = 0.95.
+inline constexpr std::int64_t return_safety_impacts = 1000000;
+
+// The detachment trajectory up to its return; on_impact(j, x_j) -> bool sees every explicit
+// impact and may stop the orbit (status undecided) by returning false.
+template <real_number Real, class OnImpact>
+detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std::int64_t max_return,
+                                                OnImpact&& on_impact) {
+  using std::floor;
+  if (!map.phases().lifts_off) throw error("return number: needs kappa > 1 (a detachment phase)");
+  if (max_return < 0) throw error("return number: R_max must be >= 0");
+  const phase_geometry<Real>& g = map.phases();
+  detachment_return<Real> out;
+  std::int64_t current = 0;           // next detachment index of the latest impact
+  std::int64_t first_of_current = 1;  // the first impact with that next detachment
+  impact_state<Real> previous{g.tau_d, Real(0)};
+  const zeno_map<Real> z{map, zeno_policy::resolve};
+  const orbit_end<Real> end = iterate_periodic<Real>(
+      z, previous, max_return + 1 + return_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
+        if (s.what == event::accumulation || s.what == event::stick) {
+          // A stick is a rest from a grazing landing (the previous state): an accumulation point too.
+          const Real tau_inf = s.what == event::stick ? previous.tau : s.state.tau;
+          out.tau_inf = tau_inf;
+          out.R = first_of_current - 1;
+          out.period = static_cast<std::int64_t>(floor(detachment_at_or_after(g, tau_inf) - g.tau_d + Real(1) / 2));
+          out.status = out.R <= max_return ? return_status::returned : return_status::no_return;
+          return false;
+        }
+        out.impacts = n;
+        previous = s.state;
+        const std::int64_t k = next_detachment_index(g, s.state.tau);
+        if (k != current) {
+          current = k;
+          first_of_current = n;
+        }
+        if (first_of_current > max_return + 1) {
+          out.status = return_status::no_return;
+          return false;
+        }
+        return static_cast<bool>(on_impact(n, s.state));
+      });
+  (void)end;
+  return out;
+}
+
+template <real_number Real>
+detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std::int64_t max_return) {
+  return follow_detachment_orbit(map, max_return, [](std::int64_t, const impact_state<Real>&) { return true; });
+}
+
+// The return number at one kappa in two precisions (see the top of the file).
+template <real_number Low>
+struct return_number_result {
+  Low kappa;
+  detachment_return<Low> low;
+  detachment_return<Low> high;  // the high orbit's own outcome (in Low); undecided if it was stopped at the parting
+  bool converged = false;
+  std::int64_t agreed = 0;      // impacts on which the two orbits agree within tol
+};
+
+// The agreement tolerance of a Low orbit against a more precise one: sqrt(epsilon), half the
+// digits, so that agreement leaves no doubt and the parting is seen well before the low
+// orbit has lost everything.
+template <real_number Low>
+Low return_tolerance() {
+  using std::sqrt;
+  return sqrt(epsilon<Low>());
+}
+
+// kappa and r are Low values; the high orbit uses the same binary values. For a run-time
+// precision High the caller's thread must have set its precision (precision_scope).
+template <real_number Low, real_number High>
+return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int64_t max_return) {
+  using std::abs;
+  if (!(precision_bits<High>() > precision_bits<Low>())) {
+    throw error("return number: the high precision must have more bits than the low one");
+  }
+  return_number_result<Low> out{kappa, {}, {}, false, 0};
+  std::vector<impact_state<Low>> orbit;
+  const impact_map<Low> low_map{parameters<Low>(kappa, r)};
+  out.low = follow_detachment_orbit(low_map, max_return, [&](std::int64_t, const impact_state<Low>& x) {
+    orbit.push_back(x);
+    return true;
+  });
+  if (out.low.status == return_status::undecided) return out;
+  const High tol = convert_real<High>(return_tolerance<Low>());
+  const High tau_inf_low = convert_real<High>(out.low.tau_inf);
+  bool parted = false;
+  const impact_map<High> high_map{parameters<High>(convert_real<High>(kappa), convert_real<High>(r))};
+  const detachment_return<High> h =
+      follow_detachment_orbit(high_map, max_return, [&](std::int64_t j, const impact_state<High>& x) {
+        const auto i = static_cast<std::size_t>(j - 1);
+        if (i < orbit.size()) {
+          parted = abs(x.tau - convert_real<High>(orbit[i].tau)) > tol || abs(x.w - convert_real<High>(orbit[i].w)) > tol;
+        } else {
+          // Past the low orbit's last explicit impact: the rest of its chattering, which the
+          // low precision summed as a tail, must stay before its accumulation point.
+          parted = out.low.status != return_status::returned || x.tau > tau_inf_low + tol;
+        }
+        if (!parted) out.agreed = j;
+        return !parted;
+      });
+  if (parted) return out;
+  out.high = {h.status, h.R, convert_real<Low>(h.tau_inf), h.period, h.impacts};
+  out.converged = h.status == out.low.status &&
+                  (h.status == return_status::no_return ||
+                   (h.status == return_status::returned && h.R == out.low.R && abs(h.tau_inf - tau_inf_low) <= tol));
+  return out;
+}
+
+// The return number over a kappa grid (every kappa > 1) on `threads` threads, results by grid
+// index (bit-identical for any thread count); progress(done, total) after each kappa.
+// high_digits10 sets a run-time High precision (mpfr_dynamic) in every worker thread.
+template <real_number Low, real_number High, class Progress>
+std::vector<return_number_result<Low>> return_number_sweep(const linear_grid<Low>& kappa, const Low& r,
+                                                           std::int64_t max_return, unsigned high_digits10,
+                                                           unsigned threads, Progress&& progress) {
+  if (!(kappa.first > Low(1))) throw error("return number: every kappa must be > 1 (a detachment phase)");
+  if (!parameters<Low>::valid_r(r)) throw error(std::string("return number: ") + parameters<Low>::r_rule);
+  const precision_scope<High> caller(high_digits10);
+  std::vector<return_number_result<Low>> results(static_cast<std::size_t>(kappa.n));
+  parallel_for(
+      kappa.n, threads,
+      [&](std::int64_t i) {
+        const precision_scope<High> worker(high_digits10);
+        results[static_cast<std::size_t>(i)] = return_number<Low, High>(kappa[i], r, max_return);
+      },
+      [&](std::int64_t done) { progress(done, kappa.n); });
+  return results;
+}
+
+}  // namespace chatter

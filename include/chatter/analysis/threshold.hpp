@@ -1,0 +1,120 @@
+#pragma once
+// The threshold kappa_hat(r) of the paper's sections 3 to 6, where the chattering of the
+// detachment trajectory stops coming to rest within the period of its lift-off.
+//
+// Criterion (a predicate on kappa at fixed r): "the detachment trajectory from (tau_D, 0)
+// comes to rest at an accumulation point tau_inf strictly before the next detachment
+// instant tau_D + 1", i.e. (tau_D, 0) is in the invariant chattering region
+// (chattering_region.hpp) with tau_inf < tau_D + 1. True below kappa_hat (the ball chatters
+// and rests until tau_D + 1, Fig. 13), false above (the chattering is interrupted: an impact
+// falls after tau_D + 1, Fig. 14). At kappa_hat the forward iterates of the detachment point
+// lie on the invariant manifold and accumulate exactly at tau_D + 1.
+//
+// Deciding it near kappa_hat. There the impacts approach (tau_D + 1, 0) along the invariant
+// parabola w = C lambda d^2 (d = tau_D + 1 - tau): c(tau) ~ C d, so q = 2 pi kappa w / c^2
+// stays of order lambda and the chattering tail never applies; the exact map is followed
+// impact by impact. lambda_n (parabola_lambda) runs off from the repelling fixed point
+// lambda_inf of the lambda-map: down to 0 below kappa_hat (then the tail sums the rest,
+// before tau_D + 1), up past 2/3 above (the next flight crosses tau_D + 1). Per impact d
+// shrinks by 1 - Theta(lambda_inf) (0.875 at r = 0.8) while |lambda - lambda_inf| grows by
+// f'(lambda_inf) (1.25 at r = 0.8), so the side is decided long before d reaches the phase
+// resolution unless kappa is within a few ulps of kappa_hat; then the test says undecided
+// and the bisection stops there.
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include "chatter/analysis/chattering_region.hpp"
+#include "chatter/error.hpp"
+#include "chatter/impact_map.hpp"
+
+namespace chatter {
+
+enum class threshold_side { below, above, undecided };
+
+constexpr std::string_view to_string(threshold_side s) {
+  switch (s) {
+    case threshold_side::below: return "below";
+    case threshold_side::above: return "above";
+    case threshold_side::undecided: return "undecided";
+  }
+  return "?";
+}
+
+// Impacts allowed for one decision: a few hundred suffice next to kappa_hat.
+inline constexpr std::int64_t threshold_impact_budget = 100000;
+
+// The predicate at kappa (> 1): below iff the detachment trajectory rests strictly before tau_D + 1.
+template <real_number Real>
+threshold_side detachment_side(const Real& kappa, const Real& r) {
+  const impact_map<Real> map{parameters<Real>(kappa, r)};
+  if (!map.phases().lifts_off) throw error("threshold: kappa must be > 1 (a detachment phase)");
+  const chattering_region_test<Real> t =
+      chatters_before_detachment(map, {map.phases().tau_d, Real(0)}, threshold_impact_budget);
+  switch (t.verdict) {
+    case region_verdict::inside: return t.tau_inf < t.detachment ? threshold_side::below : threshold_side::above;
+    case region_verdict::outside: return threshold_side::above;
+    case region_verdict::undecided: return threshold_side::undecided;
+  }
+  return threshold_side::undecided;
+}
+
+template <real_number Real>
+struct threshold_bracket {
+  Real below;        // detachment_side(below) == below
+  Real above;        // detachment_side(above) == above
+  int evaluations;   // predicate evaluations, the bracket search included
+  bool undecided;    // the bisection stopped at a kappa the precision cannot decide
+
+  Real estimate() const { return (below + above) / 2; }
+};
+
+// Smallest kappa (> 1) at which the scan looks for the first change of side, and its step:
+// kappa_hat(r) lies in (1, 3) for r in [0.05, 0.95] (2.744 at r = 0.05, 1.063 at r = 0.95).
+template <real_number Real>
+struct threshold_scan {
+  Real first = Real(1) + Real(1) / 64;
+  Real step = Real(1) / 64;
+  Real last = Real(4);
+};
+
+// kappa_hat(r) by bisection of detachment_side: the first change from below to above on the
+// scan grid, then halving to a relative width of 2^-bits (default: the type's bits - 8).
+// Throws chatter::error if the scan finds no change or meets an undecided kappa.
+template <real_number Real>
+threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Real> scan = {}) {
+  using std::ldexp;
+  if (!parameters<Real>::valid_r(r)) throw error(std::string("threshold: ") + parameters<Real>::r_rule);
+  if (bits <= 0) bits = precision_bits<Real>() - 8;
+  int evaluations = 0;
+  auto side = [&](const Real& kappa) {
+    ++evaluations;
+    return detachment_side(kappa, r);
+  };
+  Real lo = scan.first;
+  if (side(lo) != threshold_side::below) throw error("threshold: the detachment trajectory does not rest at the scan's start");
+  Real hi = lo;
+  for (;;) {
+    hi = lo + scan.step;
+    if (hi > scan.last) throw error("threshold: no change of side up to the scan's end");
+    const threshold_side s = side(hi);
+    if (s == threshold_side::above) break;
+    if (s == threshold_side::undecided) throw error("threshold: undecided kappa on the scan grid");
+    lo = hi;
+  }
+  const Real width = ldexp(Real(1), -bits);
+  bool undecided = false;
+  while (hi - lo > width * hi) {
+    const Real mid = (lo + hi) / 2;
+    if (!(mid > lo && mid < hi)) break;
+    const threshold_side s = side(mid);
+    if (s == threshold_side::undecided) {
+      undecided = true;
+      break;
+    }
+    (s == threshold_side::below ? lo : hi) = mid;
+  }
+  return {lo, hi, evaluations, undecided};
+}
+
+}  // namespace chatter

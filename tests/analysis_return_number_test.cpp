@@ -1,0 +1,193 @@
+// The return number R (paper, section 5, Fig. 12), its reliability check, the dynamic
+// chattering-region test it rests on, and the run-time-precision MPFR type it needs.
+//
+// Reference values, all r = 0.8, computed with this library (follow_detachment_orbit) in
+// quad, mpfr50 and mpfr_dynamic at 60, 100 and 200 digits, which all agree at kappa = 1.4:
+// R = 43, tau_inf = 15.3610052028817393308..., period 15. At kappa = 1.8 they do not agree
+// (periods 231 in double, 737 quad, 1451 mpfr50, 1274 / 866 / 347 at 60 / 100 / 200 digits):
+// the event-driven period 231 measured earlier in double is an artefact of double.
+#include "chatter/analysis/return_number.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "chatter/chatter.hpp"
+
+namespace chatter {
+namespace {
+
+TEST(MpfrDynamic, PrecisionFollowsTheThreadDefault) {
+  const precision_scope<mpfr_dynamic> scope(60);
+  EXPECT_EQ(precision_bits<mpfr_dynamic>(), 201);  // MPFR's bits for 60 digits
+  EXPECT_LT(epsilon<mpfr_dynamic>(), mpfr_dynamic("1e-59"));
+  EXPECT_GT(epsilon<mpfr_dynamic>(), mpfr_dynamic("1e-61"));
+  EXPECT_EQ(round_trip_digits<mpfr_dynamic>(), 63);
+  const mpfr_dynamic x = parse_real<mpfr_dynamic>("0.1234567890123456789012345678901234567890123456789012345678901");
+  EXPECT_EQ(parse_real<mpfr_dynamic>(format_real(x)), x);
+  {
+    const precision_scope<mpfr_dynamic> inner(200);
+    EXPECT_EQ(precision_bits<mpfr_dynamic>(), 666);
+  }
+  EXPECT_EQ(precision_bits<mpfr_dynamic>(), 201);  // restored
+}
+
+TEST(MpfrDynamic, MapAgreesWithMpfr50) {
+  // Ten steps of P from a few states: 60 run-time digits against 50 compile-time ones.
+  // The orbit is chaotic (a digit or so lost per step here), so 1e-40 leaves 10 digits of room.
+  const precision_scope<mpfr_dynamic> scope(60);
+  for (const char* kappa : {"1.1", "1.4", "1.8"}) {
+    const impact_map<mpfr50> a{parameters<mpfr50>(mpfr50(kappa), mpfr50("0.8"))};
+    const impact_map<mpfr_dynamic> b{parameters<mpfr_dynamic>(mpfr_dynamic(kappa), mpfr_dynamic("0.8"))};
+    impact_state<mpfr50> x{mpfr50("0.1"), mpfr50("1.3")};
+    impact_state<mpfr_dynamic> y{mpfr_dynamic("0.1"), mpfr_dynamic("1.3")};
+    for (int n = 0; n < 10; ++n) {
+      const step_result<mpfr50> sa = a.forward(x);
+      const step_result<mpfr_dynamic> sb = b.forward(y);
+      ASSERT_EQ(sa.what, sb.what) << kappa << " step " << n;
+      x = sa.state;
+      y = sb.state;
+      EXPECT_LT(abs(mpfr_dynamic(format_real(x.tau)) - y.tau), mpfr_dynamic("1e-40")) << kappa << " step " << n;
+      EXPECT_LT(abs(mpfr_dynamic(format_real(x.w)) - y.w), mpfr_dynamic("1e-40")) << kappa << " step " << n;
+    }
+  }
+}
+
+TEST(ChatteringRegion, RestAndObviousOutside) {
+  const impact_map<double> map{parameters<double>(1.4, 0.8)};
+  const double tau_d = map.phases().tau_d;
+  // At rest in S: in the region at once, no impact.
+  const chattering_region_test<double> rest = chatters_before_detachment(map, {0.2, 0.0}, 100);
+  EXPECT_TRUE(rest.in_region());
+  EXPECT_EQ(rest.impacts, 0);
+  EXPECT_EQ(rest.tau_inf, 0.2);
+  EXPECT_DOUBLE_EQ(rest.detachment, tau_d);
+  // A fast ball just after lift-off flies past the next detachment instant.
+  const chattering_region_test<double> fast = chatters_before_detachment(map, {tau_d + 0.01, 3.0}, 100);
+  EXPECT_EQ(fast.verdict, region_verdict::outside);
+  EXPECT_DOUBLE_EQ(fast.detachment, tau_d + 1);
+  // A slow ball early in S chatters down before tau_D.
+  const chattering_region_test<double> slow = chatters_before_detachment(map, {0.0, 0.05}, 1000);
+  EXPECT_TRUE(slow.in_region());
+  EXPECT_EQ(slow.last, event::accumulation);
+  EXPECT_GT(slow.tau_inf, 0.0);
+  EXPECT_LT(slow.tau_inf, tau_d);
+  // A budget too small to decide.
+  EXPECT_EQ(chatters_before_detachment(map, {0.0, 0.05}, 3).verdict, region_verdict::undecided);
+  EXPECT_THROW(chatters_before_detachment(impact_map<double>{parameters<double>(0.9, 0.8)}, {0.0, 0.1}, 10), error);
+}
+
+TEST(ReturnNumber, ChattersDirectlyBelowThreshold) {
+  for (double kappa : {1.1, 1.2}) {
+    const return_number_result<double> r = return_number<double, quad>(kappa, 0.8, 10000);
+    EXPECT_TRUE(r.converged) << kappa;
+    EXPECT_EQ(r.low.R, 0) << kappa;
+    EXPECT_EQ(r.low.period, 1) << kappa;
+    const double tau_d = phase_geometry<double>(kappa).tau_d;
+    EXPECT_LT(r.low.tau_inf, tau_d + 1) << kappa;
+  }
+}
+
+TEST(ReturnNumber, Kappa14AgreesWithTheDynamicRegionTest) {
+  // Off-by-one guard: x_1 .. x_R are outside the ICR by the dynamic test, x_(R+1) inside.
+  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
+  std::vector<impact_state<quad>> orbit;
+  const detachment_return<quad> d = follow_detachment_orbit(map, 10000, [&](std::int64_t, const impact_state<quad>& x) {
+    orbit.push_back(x);
+    return true;
+  });
+  ASSERT_EQ(d.status, return_status::returned);
+  ASSERT_EQ(d.R, 43);
+  EXPECT_EQ(d.period, 15);
+  EXPECT_NEAR(static_cast<double>(d.tau_inf), 15.36100520288174, 1e-12);
+  for (std::int64_t j = 1; j <= d.R + 1; ++j) {
+    const chattering_region_test<quad> t = chatters_before_detachment(map, orbit[static_cast<std::size_t>(j - 1)], 100000);
+    EXPECT_EQ(t.in_region(), j == d.R + 1) << "x_" << j;
+  }
+}
+
+TEST(ReturnNumber, BudgetBoundaryIsExact) {
+  // R = 43 at kappa = 1.4: returned iff R_max >= 43.
+  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
+  EXPECT_EQ(follow_detachment_orbit(map, 43).status, return_status::returned);
+  EXPECT_EQ(follow_detachment_orbit(map, 42).status, return_status::no_return);
+  EXPECT_EQ(follow_detachment_orbit(map, 0).status, return_status::no_return);
+}
+
+TEST(ReturnNumber, TheOrbitReturnsToTheDetachmentPointAfterThePeriod) {
+  // iterate_periodic of the exact map from (tau_D, 0): after the accumulation the stick rule
+  // lifts off at tau_D + period, and the impacts then repeat those of the first lap.
+  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
+  const detachment_return<quad> d = follow_detachment_orbit(map, 10000);
+  ASSERT_EQ(d.period, 15);
+  const quad tau_d = map.phases().tau_d;
+  std::vector<impact_state<quad>> lap;
+  bool lifted = false;
+  std::int64_t after = 0;
+  const zeno_map<quad> z{map, zeno_policy::resolve};
+  iterate_periodic<quad>(z, {tau_d, quad(0)}, 100000, [&](std::int64_t, const step_result<quad>& s) {
+    if (!lifted) {
+      if (s.what == event::stick) {
+        lifted = true;
+        EXPECT_LT(abs(s.state.tau - s.flight_time - (tau_d + 15)), quad(1e-25));  // lift-off phase
+        EXPECT_LT(abs(s.state.tau - 15 - lap.front().tau), quad(1e-25));
+        EXPECT_LT(abs(s.state.w - lap.front().w), quad(1e-25));
+        return true;
+      }
+      if (s.what == event::flight) lap.push_back(s.state);
+      return true;
+    }
+    ++after;
+    const impact_state<quad>& first = lap[static_cast<std::size_t>(after)];
+    // The second lap parts from the first as chaos amplifies the rounding of the lift-off phase.
+    if (after < 20) {
+      EXPECT_LT(abs(s.state.tau - 15 - first.tau), quad(1e-15)) << after;
+    }
+    return after < 20;
+  });
+  EXPECT_TRUE(lifted);
+}
+
+TEST(ReturnNumber, ReliabilityAtKappa14And18) {
+  // kappa = 1.4: double finds R = 43 too, but its orbit parts from quad's (tau_inf off by 0.02),
+  // so it is not converged; quad against 60 digits is.
+  const return_number_result<double> d = return_number<double, quad>(1.4, 0.8, 10000);
+  EXPECT_EQ(d.low.R, 43);
+  EXPECT_FALSE(d.converged);
+  EXPECT_GT(d.agreed, 10);
+  EXPECT_LT(d.agreed, 43);
+  const precision_scope<mpfr_dynamic> scope(60);
+  const return_number_result<quad> q = return_number<quad, mpfr_dynamic>(quad(1.4), quad(0.8), 10000);
+  EXPECT_TRUE(q.converged);
+  EXPECT_EQ(q.low.R, 43);
+  EXPECT_EQ(q.high.R, 43);
+  EXPECT_EQ(q.high.period, 15);
+  // kappa = 1.8: double's period 231 is not what quad finds (737): unconverged.
+  const return_number_result<double> e = return_number<double, quad>(1.8, 0.8, 10000);
+  EXPECT_EQ(e.low.period, 231);
+  EXPECT_FALSE(e.converged);
+  EXPECT_EQ(follow_detachment_orbit(impact_map<quad>{parameters<quad>(quad(1.8), quad(0.8))}, 10000).period, 737);
+  EXPECT_THROW((return_number<quad, double>(quad(1.4), quad(0.8), 10)), error);
+}
+
+TEST(ReturnNumber, SweepDoesNotDependOnThreads) {
+  const linear_grid<double> grid{1.3, 1.7, 24};
+  auto none = [](std::int64_t, std::int64_t) {};
+  const auto one = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, 2000, 40, 1, none);
+  const auto two = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, 2000, 40, 2, none);
+  ASSERT_EQ(one.size(), two.size());
+  int converged = 0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].low.R, two[i].low.R);
+    EXPECT_EQ(one[i].converged, two[i].converged);
+    EXPECT_EQ(one[i].agreed, two[i].agreed);
+    EXPECT_EQ(one[i].high.R, two[i].high.R);
+    converged += one[i].converged;
+  }
+  EXPECT_GT(converged, 0);
+  EXPECT_LT(converged, 24);
+  EXPECT_THROW((return_number_sweep<double, quad>(linear_grid<double>{1.0, 1.5, 3}, 0.8, 10, 0, 1, none)), error);
+}
+
+}  // namespace
+}  // namespace chatter

@@ -1,0 +1,106 @@
+// The threshold kappa_hat(r) (paper, sections 3 and 6).
+//
+// Reference: kappa_hat(0.8) = 1.2234689941404407631062244688067778300699786840(47), r the
+// exact decimal 0.8, by kappa_hat<mpfr50>(mpfr50("0.8")) (this library, a bracket of width
+// 7e-52). kappa_hat<quad>(quad("0.8")) gives [1.22346899414044076310622446880676426,
+// 1.22346899414044076310622446880678891]: the two agree to 32 digits. With r the double
+// nearest 0.8 (0.8 + 4.4e-17) the threshold moves to 1.22346899414044071484...: the digits
+// beyond the 16th belong to r's representation. The paper's kappa_hat ~ 1.225 is read off
+// its Fig. 4.
+#include "chatter/analysis/threshold.hpp"
+
+#include <gtest/gtest.h>
+
+#include "chatter/analysis/lambda_map.hpp"
+#include "chatter/chatter.hpp"
+
+namespace chatter {
+namespace {
+
+const char* const reference_08 = "1.22346899414044076310622446880677783";
+
+TEST(Threshold, QuadBracketContainsTheMpfrValue) {
+  const threshold_bracket<quad> b = kappa_hat<quad>(quad("0.8"), 90);  // 27 digits
+  const quad ref(reference_08);
+  EXPECT_FALSE(b.undecided);
+  EXPECT_LT(b.below, ref);
+  EXPECT_GT(b.above, ref);
+  EXPECT_LT(b.above - b.below, quad("1e-26"));
+}
+
+TEST(Threshold, DoubleAgreesWithQuadToItsPrecision) {
+  const threshold_bracket<double> b = kappa_hat<double>(0.8);
+  const double ref = static_cast<double>(quad(reference_08));
+  EXPECT_LE(b.below, ref);
+  EXPECT_GE(b.above, ref);
+  EXPECT_LT(b.above - b.below, 1e-13);
+}
+
+TEST(Threshold, PredicateOnBothSides) {
+  const quad ref(reference_08);
+  for (const char* offset : {"1e-20", "1e-12", "1e-6", "1e-3"}) {
+    EXPECT_EQ(detachment_side(quad(ref - quad(offset)), quad("0.8")), threshold_side::below) << offset;
+    EXPECT_EQ(detachment_side(quad(ref + quad(offset)), quad("0.8")), threshold_side::above) << offset;
+  }
+  // The paper's estimate 1.225 is just above the threshold; its Fig. 13 value 1.2 below.
+  EXPECT_EQ(detachment_side(1.225, 0.8), threshold_side::above);
+  EXPECT_EQ(detachment_side(1.2, 0.8), threshold_side::below);
+  EXPECT_THROW(detachment_side(1.0, 0.8), error);
+}
+
+TEST(Threshold, PredicateIsMonotoneNearTheThreshold) {
+  // Fine grids around kappa_hat at three scales: one change of side each.
+  const double ref = static_cast<double>(quad(reference_08));
+  for (double half : {1e-2, 1e-6, 1e-10}) {
+    int changes = 0;
+    threshold_side previous = threshold_side::below;
+    for (int i = 0; i <= 200; ++i) {
+      const double kappa = ref - half + 2 * half * i / 200;
+      const threshold_side s = detachment_side(kappa, 0.8);
+      ASSERT_NE(s, threshold_side::undecided) << kappa;
+      if (s != previous) ++changes;
+      previous = s;
+    }
+    EXPECT_EQ(changes, 1) << half;
+    EXPECT_EQ(previous, threshold_side::above);
+  }
+}
+
+TEST(Threshold, LambdaRunsOffTheInvariantParabola) {
+  // Near the threshold the late impacts before tau_D + 1 lie near the invariant parabola;
+  // lambda falls below lambda_inf just below kappa_hat and rises above it just above.
+  const quad ref(reference_08);
+  const quad lambda_inf = lambda_fixed_point(quad("0.8"));
+  for (int sign : {-1, 1}) {
+    const impact_map<quad> map{parameters<quad>(quad(ref + sign * quad("1e-15")), quad("0.8"))};
+    const quad tau_d = map.phases().tau_d;
+    quad closest = 1, lambda = 0;
+    iterate_periodic<quad>(zeno_map<quad>{map, zeno_policy::resolve}, {tau_d, quad(0)}, 2000,
+                           [&](std::int64_t, const step_result<quad>& s) {
+                             if (s.what != event::flight || s.state.tau > tau_d + 1) return false;
+                             const quad d = tau_d + 1 - s.state.tau;
+                             if (d < quad("1e-4") && d < closest) {
+                               closest = d;
+                               lambda = parabola_lambda(map, s.state);
+                             }
+                             return true;
+                           });
+    EXPECT_LT(closest, quad("1e-6")) << sign;  // it came close to (tau_D + 1, 0)
+    if (sign < 0) {
+      EXPECT_LT(lambda, lambda_inf);
+    } else {
+      EXPECT_GT(lambda, lambda_inf);
+    }
+  }
+}
+
+TEST(Threshold, CurveEnds) {
+  // Both ends of the curve in double against kappa_hat<quad> (60-bit brackets
+  // [2.7442046892666514326, 2.7442046892666514345] and [1.0627755867345551185, 1.0627755867345551194]).
+  EXPECT_NEAR(kappa_hat<double>(0.05).estimate(), 2.7442046892666514, 1e-13);
+  EXPECT_NEAR(kappa_hat<double>(0.95).estimate(), 1.0627755867345551, 1e-13);
+  EXPECT_THROW(kappa_hat<double>(1.0), error);
+}
+
+}  // namespace
+}  // namespace chatter
