@@ -7,6 +7,8 @@ add_executable(chatter_cli
   map_command.cpp
   orbit_command.cpp
   periodic_command.cpp
+  return_number_command.cpp
+  threshold_command.cpp
   output_file.cpp
   simulate_command.cpp)
 set_target_properties(chatter_cli PROPERTIES OUTPUT_NAME chatter)

@@ -11,7 +11,9 @@
 #include "map_command.hpp"
 #include "orbit_command.hpp"
 #include "periodic_command.hpp"
+#include "return_number_command.hpp"
 #include "simulate_command.hpp"
+#include "threshold_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace chatter::cli;
@@ -34,6 +36,12 @@ int main(int argc, char** argv) {
   setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
                  simulate);
 
+  return_number_options return_number;
+  setup_return_number(*app.add_subcommand("return-number", "Return number R(kappa) of the detachment trajectory, with its reliability"),
+                      return_number);
+  threshold_options threshold;
+  setup_threshold(*app.add_subcommand("threshold", "The threshold kappa_hat(r) and its curve"), threshold);
+
   try {
     app.parse(argc, argv);
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
@@ -42,6 +50,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
     if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
+    if (app.got_subcommand("return-number")) run_return_number(return_number, std::cout);
+    if (app.got_subcommand("threshold")) run_threshold(threshold, std::cout);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

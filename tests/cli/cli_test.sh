@@ -176,6 +176,56 @@ awk -v l="$l" 'BEGIN { t = 1.5 - sqrt(2.25 - 3 * l); f = -0.8 * (1 - (1 - l) / (
 [ "$("$chatter" lambda --r 0.8 --table 10 | wc -l)" -eq 11 ] && pass || fail "lambda table"
 "$chatter" lambda --r 0.8 --plot "$tmp/l.png" >/dev/null && [ "$(wc -c <"$tmp/l.png")" -gt 10000 ] && pass || fail "lambda plot"
 
+# ---- return-number and threshold (issue 5, points 4 and 6) ----
+expect_error "return-number kappa 1" "" return-number --r 0.8 --kappa 1
+expect_error "return-number grid from 1" "" return-number --r 0.8 --kappa 1:1.5:3
+expect_error "return-number bad grid" "" return-number --r 0.8 --kappa 1.3:1.2:3
+expect_error "return-number kappa nan" "" return-number --r 0.8 --kappa nan
+expect_error "return-number r 1" "" return-number --r 1 --kappa 1.4
+expect_error "return-number one precision" "" return-number --r 0.8 --kappa 1.4 --precision double
+expect_error "return-number high not higher" "" return-number --r 0.8 --kappa 1.4 --precision quad,double
+expect_error "return-number high too few digits" "" return-number --r 0.8 --kappa 1.4 --precision quad,mpfr:25
+expect_error "return-number mpfr digits" "" return-number --r 0.8 --kappa 1.4 --precision double,mpfr:x
+expect_error "return-number unknown precision" "" return-number --r 0.8 --kappa 1.4 --precision double,float
+expect_error "return-number negative max" "" return-number --r 0.8 --kappa 1.4 --max-impacts -1
+expect_error "return-number bad plot" "" return-number --r 0.8 --kappa 1.4 --plot "$tmp/x.jpg"
+expect_error "return-number unwritable out" "" return-number --r 0.8 --kappa 1.4 --out /nonexistent/dir/x.csv
+"$chatter" return-number --r 0.8 --kappa 1.4:1.5:3 --precision double,quad --out /nonexistent/x.csv 2>/dev/null
+[ ! -e /nonexistent/x.csv ] && pass || fail "no partial output"
+"$chatter" return-number --r 0.8 --kappa 1.4 --precision double,mpfr:25 2>"$tmp/err" >/dev/null
+grep -q "mpfr:25" "$tmp/err" || grep -q "HIGH" "$tmp/err" && pass || fail "precision error names the value: $(cat "$tmp/err")"
+# kappa = 1.4 (r = 0.8): R = 43 and period 15 in quad, confirmed by 60 digits; double finds R = 43 but
+# its orbit parts from quad's, so it is not converged.
+rn=$("$chatter" return-number --r 0.8 --kappa 1.4 --precision quad,mpfr:60 2>"$tmp/err" | tail -1)
+[ "$(echo "$rn" | cut -d, -f2,3,4,6,7,8)" = "43,returned,1,15,43,returned" ] && pass || fail "return-number quad,mpfr:60 at 1.4: $rn"
+grep -q "converged in quad,mpfr:60: 1 (100.0%)" "$tmp/err" && pass || fail "return-number summary: $(cat "$tmp/err")"
+rn=$("$chatter" return-number --r 0.8 --kappa 1.4 2>/dev/null | tail -1)
+[ "$(echo "$rn" | cut -d, -f2,3,4,8)" = "43,returned,0,stopped" ] && pass || fail "return-number double,quad at 1.4: $rn"
+# Below kappa_hat the detachment trajectory chatters at once: R = 0, period 1.
+rn=$("$chatter" return-number --r 0.8 --kappa 1.1:1.2:3 2>/dev/null)
+[ "$(echo "$rn" | head -1)" = "kappa,R,status,converged,tau_inf,period,R_high,status_high,agreed" ] && pass || fail "return-number header"
+[ "$(echo "$rn" | tail -n +2 | cut -d, -f2,3,4,6 | sort -u)" = "0,returned,1,1" ] && pass || fail "return-number below kappa_hat: $rn"
+# R_max: R = 43 is no return with --max-impacts 42.
+"$chatter" return-number --r 0.8 --kappa 1.4 --precision quad,mpfr:40 --max-impacts 42 2>/dev/null | tail -1 | grep -q ',no-return,1,' && pass || fail "return-number R_max"
+"$chatter" return-number --r 0.8 --kappa 1.3:1.6:40 --threads 1 >"$tmp/rn1.csv" 2>/dev/null
+"$chatter" return-number --r 0.8 --kappa 1.3:1.6:40 --threads 2 --out "$tmp/rn2.csv" --plot "$tmp/rn.png" 2>/dev/null
+cmp -s "$tmp/rn1.csv" "$tmp/rn2.csv" && pass || fail "return-number depends on threads"
+[ "$(head -c 4 "$tmp/rn.png" | od -An -c | tr -d ' ')" = "211PNG" ] && [ "$(wc -c <"$tmp/rn.png")" -gt 10000 ] && pass || fail "return-number plot"
+
+expect_error "threshold r 0" "" threshold --r 0
+expect_error "threshold r grid to 1" "" threshold --r 0.5:1:3
+expect_error "threshold bad precision" "" threshold --r 0.8 --precision mpfr:5
+expect_error "threshold too many digits" "" threshold --r 0.8 --precision double --digits 30
+expect_error "threshold plot single r" "" threshold --r 0.8 --plot "$tmp/t.png"
+# kappa_hat(0.8) = 1.22346899414044076310622446880677783... (mpfr50 and mpfr:60, r the decimal 0.8).
+t=$("$chatter" threshold --r 0.8 --digits 12 | tail -1)
+[ "$(echo "$t" | cut -d, -f2 | cut -c1-13)" = "1.22346899414" ] && [ "$(echo "$t" | cut -d, -f3)" -ge 12 ] && pass || fail "threshold 12 digits: $t"
+t=$("$chatter" threshold --r 0.8 | tail -1 | cut -d, -f2)
+[ "$(echo "$t" | cut -c1-32)" = "1.223468994140440763106224468806" ] && pass || fail "threshold quad: $t"
+t=$("$chatter" threshold --r 0.8 --precision double | tail -1 | cut -d, -f2)
+[ "$t" = "1.2234689941404" ] && pass || fail "threshold double: $t"
+[ "$("$chatter" threshold --r 0.3:0.9:4 --digits 8 --plot "$tmp/t.png" | wc -l)" -eq 5 ] && [ "$(wc -c <"$tmp/t.png")" -gt 10000 ] && pass || fail "threshold curve"
+
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 

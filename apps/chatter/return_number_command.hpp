@@ -1,0 +1,24 @@
+#pragma once
+// chatter return-number: the return number R(kappa) of the detachment trajectory (Fig. 12),
+// each value with its reliability from a second, higher precision.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace chatter::cli {
+
+struct return_number_options {
+  std::string r;
+  std::string kappa;  // one value or a grid A:B:N
+  std::int64_t max_impacts = 10000;
+  std::string precision = "double,quad";
+  int threads = 0;
+  std::string plot;
+  std::string out;
+};
+
+void setup_return_number(CLI::App& app, return_number_options& options);
+void run_return_number(const return_number_options& options, std::ostream& out);
+
+}  // namespace chatter::cli

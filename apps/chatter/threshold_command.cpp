@@ -1,0 +1,128 @@
+#include "threshold_command.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <ostream>
+
+#include "chatter/analysis/threshold.hpp"
+#include "chatter/plot/figure.hpp"
+#include "chatter/sweep/parallel.hpp"
+#include "cli_support.hpp"
+#include "output_file.hpp"
+#include "progress.hpp"
+#include "run_time_precision.hpp"
+
+namespace chatter::cli {
+
+void setup_threshold(CLI::App& app, threshold_options& o) {
+  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1, or a grid A:B:N of them (the curve)")->required();
+  app.add_option("--precision", o.precision, "double, long-double, quad, mpfr50 or mpfr:D (D decimal digits)")
+      ->capture_default_str();
+  app.add_option("--digits", o.digits, "Bisect to this many significant digits (default: what the precision supports)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--threads", o.threads, "Threads for a grid of r (default: all cores)")->check(CLI::Range(0, 1024));
+  app.add_option("--out", o.out, "Write the CSV here instead of standard output");
+  app.add_option("--plot", o.plot, "Draw the curve kappa_hat(r) (needs --r A:B:N) as PNG or SVG");
+  app.footer(
+      "kappa_hat(r): below it the trajectory from the detachment point (tau_D, 0) chatters and comes to rest\n"
+      "strictly before the next detachment instant tau_D + 1; above it an impact falls after tau_D + 1. Each kappa\n"
+      "is decided with the exact map, impact by impact; kappa_hat is bisected from the first change of side on a\n"
+      "grid of step 1/64 above 1. Writes CSV 'r,kappa_hat,digits,below,above,evaluations': kappa_hat is the common\n"
+      "decimal prefix of the final bracket [below, above] (digits significant digits), evaluations the predicate's\n"
+      "evaluations. The bracket is that of the predicate as computed: rounding in the orbit can move its last\n"
+      "digit or two, so check them against a second precision (quad and mpfr:60 agree to 32 digits at r = 0.8).\n"
+      "r is read in the chosen precision (so 0.8 is the nearest double in double, the nearest quad in quad).");
+}
+
+namespace {
+
+// The significant digits below and above share, and that prefix (a correct truncation).
+std::pair<std::string, int> common_prefix(const std::string& a, const std::string& b) {
+  std::size_t n = 0;
+  while (n < a.size() && n < b.size() && a[n] == b[n] && a[n] != 'e') ++n;
+  std::string prefix = a.substr(0, n);
+  int digits = 0;
+  bool leading = true;
+  for (char c : prefix) {
+    if (c < '0' || c > '9') continue;
+    if (leading && c == '0') continue;
+    leading = false;
+    ++digits;
+  }
+  while (!prefix.empty() && prefix.back() == '.') prefix.pop_back();
+  return {prefix, digits};
+}
+
+template <real_number Real>
+void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out) {
+  linear_grid<Real> grid{Real(0), Real(0), 1};
+  if (o.r.find(':') != std::string::npos) {
+    try {
+      grid = parse_grid<Real>(o.r);
+    } catch (const error& e) {
+      throw error(std::string("--r: ") + e.what());
+    }
+    if (!parameters<Real>::valid_r(grid.first) || !parameters<Real>::valid_r(grid.last)) {
+      throw error("--r '" + o.r + "': " + parameters<Real>::r_rule);
+    }
+  } else {
+    const Real r = parse_r<Real>(o.r);
+    grid = {r, r, 1};
+  }
+  if (!o.plot.empty() && grid.n < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
+  // Bits to bisect to: what the type supports (all but 8 bits), or the digits asked for
+  // (3.33 bits per digit and a few more), never more than the type supports.
+  const int supported = precision_bits<Real>() - 8;
+  const int bits = o.digits > 0 ? static_cast<int>(std::ceil(o.digits * 3.3219280948873623)) + 4 : supported;
+  if (bits > supported) {
+    throw error(fmt::format("--digits {}: {} supports about {} significant digits here", o.digits, o.precision,
+                            static_cast<int>(supported / 3.3219280948873623)));
+  }
+  std::unique_ptr<output_file> file = open_output(o.out);
+  std::unique_ptr<output_file> figure_file = open_figure(o.plot);
+  std::vector<threshold_bracket<Real>> brackets(static_cast<std::size_t>(grid.n), {Real(0), Real(0), 0, false});
+  progress_bar bar("threshold");
+  parallel_for(
+      grid.n, grid.n > 1 ? thread_count(o.threads) : 1U,
+      [&](std::int64_t i) {
+        const precision_scope<Real> worker(digits10);
+        brackets[static_cast<std::size_t>(i)] = kappa_hat<Real>(grid[i], bits);
+      },
+      [&](std::int64_t done) { bar.update(done, grid.n); });
+  std::string text = "r,kappa_hat,digits,below,above,evaluations\n";
+  std::vector<double> rs, ks;
+  for (std::int64_t i = 0; i < grid.n; ++i) {
+    const threshold_bracket<Real>& b = brackets[static_cast<std::size_t>(i)];
+    const std::string below = format_real(b.below), above = format_real(b.above);
+    const auto [prefix, digits] = common_prefix(below, above);
+    text += fmt::format("{},{},{},{},{},{}\n", format_real(grid[i]), prefix, digits, below, above, b.evaluations);
+    rs.push_back(static_cast<double>(grid[i]));
+    ks.push_back(static_cast<double>(b.estimate()));
+  }
+  if (figure_file) {
+    double top = 1;
+    for (double k : ks) top = std::max(top, k);
+    plot::figure f(fmt::format("threshold κ̂(r): the detachment trajectory stops resting before τ_D + 1 ({})",
+                               o.precision),
+                   {0, 1, "r"}, {1, top + 0.1, "κ̂"});
+    f.line(rs, ks, {0.1, 0.25, 0.8}, 2.0, "κ̂(r)");
+    f.points(rs, ks, {0.1, 0.25, 0.8}, 2.5);
+    f.points({0.8}, {1.225}, {0.8, 0.1, 0.1}, 5.0, "paper: 1.225 at r = 0.8");
+    save_figure(f, *figure_file);
+  }
+  std::ostream& sink = file ? file->stream() : out;
+  sink << text;
+  if (file) file->commit();
+}
+
+}  // namespace
+
+void run_threshold(const threshold_options& o, std::ostream& out) {
+  const precision_choice p = parse_precision_choice("--precision", o.precision);
+  const precision_scope<mpfr_dynamic> scope(p.digits10);
+  with_precision_choice(p, [&]<class Real>() { run_typed<Real>(o, p.digits10, out); });
+}
+
+}  // namespace chatter::cli

@@ -1,0 +1,22 @@
+#pragma once
+// chatter threshold: kappa_hat(r), where the chattering of the detachment trajectory stops
+// coming to rest within its period; one r or the curve over a grid.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace chatter::cli {
+
+struct threshold_options {
+  std::string r;  // one value or a grid A:B:N
+  std::string precision = "quad";
+  int digits = 0;  // significant digits to bisect to (0: what the precision supports)
+  int threads = 0;
+  std::string plot;
+  std::string out;
+};
+
+void setup_threshold(CLI::App& app, threshold_options& options);
+void run_threshold(const threshold_options& options, std::ostream& out);
+
+}  // namespace chatter::cli
