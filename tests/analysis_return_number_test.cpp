@@ -162,9 +162,11 @@ TEST(ReturnNumber, ReliabilityAtKappa14And18) {
   EXPECT_EQ(q.low.R, 43);
   EXPECT_EQ(q.high.R, 43);
   EXPECT_EQ(q.high.period, 15);
-  // kappa = 1.8: double's period 231 is not what quad finds (737): unconverged.
+  // kappa = 1.8: double's period is not what quad finds (737): unconverged. (Double gave 231, and
+  // 171 after a change in the last bits of the landing solver: which wrong value it gives is
+  // rounding, so only that it is wrong is asserted.)
   const return_number_result<double> e = return_number<double, quad>(1.8, 0.8, 10000);
-  EXPECT_EQ(e.low.period, 231);
+  EXPECT_NE(e.low.period, 737);
   EXPECT_FALSE(e.converged);
   EXPECT_EQ(follow_detachment_orbit(impact_map<quad>{parameters<quad>(quad(1.8), quad(0.8))}, 10000).period, 737);
   EXPECT_THROW((return_number<quad, double>(quad(1.4), quad(0.8), 10)), error);

@@ -9,13 +9,8 @@
 // the next detachment instant at or after tau_inf and repeats: a periodic motion with repeated
 // chattering whose period, in excitation periods, is that instant minus tau_D.
 //
-// Computation, without re-running the orbit from every x_j: follow the exact map (zeno
-// resolve) from (tau_D, 0) to its first accumulation at tau_inf, after impact m. Every x_j with
-// j <= m has that same accumulation ahead, so x_j is in the ICR iff its next detachment
-// instant is >= tau_inf; next detachment is non-decreasing in tau, so j0 is the first impact
-// after the last detachment instant before tau_inf. "No return within R_max" is decided
-// exactly, too: once an impact falls after the detachment instant that follows x_(R_max + 1),
-// that impact was not in the ICR, nor any before it.
+// Computation: R is the entry index of x_1 (chattering_entry.hpp), found in one pass from the
+// first accumulation point; "no return within R_max" is decided exactly there too.
 //
 // Reliability. The detachment trajectory is chaotic before it returns (0.1 to 0.5 decimal
 // digits lost per impact at r = 0.8), so an R computed in one precision is often not the
@@ -33,6 +28,7 @@
 #include <vector>
 
 #include "chatter/accumulation.hpp"
+#include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
@@ -67,13 +63,9 @@ struct detachment_return {
   std::int64_t impacts = 0;  // explicit impacts computed
 };
 
-// Impacts allowed after x_(R_max + 1) before giving up (undecided): the chattering within one
-// period takes about (bits / 2) ln 2 / (-ln r) explicit impacts before its tail is summed, a
-// few thousand at most even for MPFR with hundreds of digits at r = 0.95.
-inline constexpr std::int64_t return_safety_impacts = 1000000;
-
 // The detachment trajectory up to its return; on_impact(j, x_j) -> bool sees every explicit
-// impact and may stop the orbit (status undecided) by returning false.
+// impact and may stop the orbit (status undecided) by returning false. R is the entry index
+// (chattering_entry.hpp) of its first impact x_1 = P(tau_D, 0).
 template <real_number Real, class OnImpact>
 detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std::int64_t max_return,
                                                 OnImpact&& on_impact) {
@@ -82,35 +74,22 @@ detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std
   if (max_return < 0) throw error("return number: R_max must be >= 0");
   const phase_geometry<Real>& g = map.phases();
   detachment_return<Real> out;
-  std::int64_t current = 0;           // next detachment index of the latest impact
-  std::int64_t first_of_current = 1;  // the first impact with that next detachment
-  impact_state<Real> previous{g.tau_d, Real(0)};
-  const zeno_map<Real> z{map, zeno_policy::resolve};
-  const orbit_end<Real> end = iterate_periodic<Real>(
-      z, previous, max_return + 1 + return_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
-        if (s.what == event::accumulation || s.what == event::stick) {
-          // A stick is a rest from a grazing landing (the previous state): an accumulation point too.
-          const Real tau_inf = s.what == event::stick ? previous.tau : s.state.tau;
-          out.tau_inf = tau_inf;
-          out.R = first_of_current - 1;
-          out.period = static_cast<std::int64_t>(floor(detachment_at_or_after(g, tau_inf) - g.tau_d + Real(1) / 2));
-          out.status = out.R <= max_return ? return_status::returned : return_status::no_return;
-          return false;
-        }
-        out.impacts = n;
-        previous = s.state;
-        const std::int64_t k = next_detachment_index(g, s.state.tau);
-        if (k != current) {
-          current = k;
-          first_of_current = n;
-        }
-        if (first_of_current > max_return + 1) {
-          out.status = return_status::no_return;
-          return false;
-        }
-        return static_cast<bool>(on_impact(n, s.state));
+  const impact_state<Real> first = map.forward({g.tau_d, Real(0)}).state;
+  out.impacts = 1;
+  if (!static_cast<bool>(on_impact(1, first))) return out;
+  const chattering_entry_result<Real> e =
+      chattering_entry(map, first, max_return, [&](std::int64_t n, const impact_state<Real>& x) {
+        return static_cast<bool>(on_impact(n + 1, x));
       });
-  (void)end;
+  out.impacts += e.impacts;
+  if (e.status == entry_status::entered) {
+    out.status = return_status::returned;
+    out.R = e.index;
+    out.tau_inf = e.tau_inf;
+    out.period = static_cast<std::int64_t>(floor(detachment_at_or_after(g, e.tau_inf) - g.tau_d + Real(1) / 2));
+  } else if (e.status == entry_status::not_within) {
+    out.status = return_status::no_return;
+  }
   return out;
 }
 
