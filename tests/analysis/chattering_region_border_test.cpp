@@ -6,6 +6,7 @@
 
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"
+#include "chatter/analysis/threshold.hpp"
 
 namespace chatter {
 namespace {
@@ -19,6 +20,19 @@ TEST(ChatteringRegion, Fig10ItsBorderRunsFromTauDBackToTauC) {
   EXPECT_LT(icr->area(), 0.2);
   // Below kappa_hat there is none: the manifold does not come back to w = 0.
   EXPECT_FALSE(find_chattering_region(impact_map<double>(parameters<double>(1.1, 0.8)), 45).has_value());
+}
+
+TEST(ChatteringRegion, ItAppearsAtKappaHat) {
+  // Two independent computations of the same threshold: the manifold's arc first comes back to
+  // the zero-velocity line within one period (geometry, the curve tracker) exactly where the
+  // detachment trajectory stops resting before tau_D + 1 (dynamics, bisection: 1.2234689941404).
+  // They agree to 1e-5 relative; at 1e-7 the arc spans all but a sliver of the period and meets
+  // the zero line next to (tau_D - 1, 0), where the tracker's resolution decides.
+  const double k = kappa_hat(0.8).estimate();
+  for (double r : {1e-4, 1e-5}) {
+    EXPECT_TRUE(find_chattering_region(impact_map<double>(parameters<double>(k * (1 + r), 0.8)), 300).has_value()) << r;
+    EXPECT_FALSE(find_chattering_region(impact_map<double>(parameters<double>(k * (1 - r), 0.8)), 300).has_value()) << r;
+  }
 }
 
 TEST(ChatteringRegion, TheShapeAgreesWithTheDynamics) {
