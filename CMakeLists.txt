@@ -29,7 +29,11 @@ target_compile_options(chatter_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
                        $<$<BOOL:${CHATTER_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_library(chatter
-  src/instantiations.cpp
+  src/instantiate_double.cpp
+  src/instantiate_long_double.cpp
+  src/instantiate_quad.cpp
+  src/instantiate_mpfr50.cpp
+  src/instantiate_mpfr_dynamic.cpp
   src/io/real_text.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC

@@ -17,7 +17,7 @@
 
 namespace chatter {
 
-// Compiled once in src/instantiations.cpp.
+// Compiled once, one precision per file: src/instantiate_*.cpp.
 extern template class impact_map<double>;
 extern template class impact_map<long double>;
 extern template class impact_map<quad>;
