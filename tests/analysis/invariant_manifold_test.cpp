@@ -115,6 +115,47 @@ TEST(InvariantManifold, NoSegmentBridgesAJump) {
   }
 }
 
+TEST(InvariantManifold, ItsSplitsAreGrazingBackwardFlights) {
+  // The tracker splits where P^-k is discontinuous, and P^-1 is discontinuous only at F^1:
+  // there one of two neighbouring backward flights ends tangentially. So at every split, the
+  // backward orbits from the two sides agree up to a step at which one of them lands with
+  // (almost) zero velocity (w ~ sqrt of the parameter resolution) and the other does not.
+  const impact_map<double> map(parameters<double>(1.4, 0.8));
+  const manifold_settings<double> s = figure_settings(52);
+  const tracked_curve<double> c = invariant_manifold(map, s);
+  const manifold_parameterisation<double> at(map, s.seed_distance);
+  int checked = 0, steep = 0;
+  for (std::size_t i = 1; i < c.branches.size(); ++i) {
+    const curve_point<double>& left = c.branches[i - 1].back();
+    const curve_point<double>& right = c.branches[i].front();
+    if (!(right.s - left.s < 1e-12) || left.x.w > s.view.w_max || right.x.w > s.view.w_max) continue;  // not a jump
+    const int k = manifold_parameterisation<double>::level(left.s);
+    ASSERT_EQ(k, manifold_parameterisation<double>::level(right.s));
+    impact_state<double> a = *at(left.s - k);  // the seeds of the two sides (level 0)
+    impact_state<double> b = *at(right.s - k);
+    double smallest = INFINITY;
+    for (int n = 0; n < k; ++n) {
+      const step_result<double> pa = map.backward(a), pb = map.backward(b);
+      if (std::abs(pa.state.tau - pb.state.tau) + std::abs(pa.state.w - pb.state.w) > 1e-4) {
+        smallest = std::min(pa.state.w, pb.state.w);
+        break;
+      }
+      a = pa.state;
+      b = pb.state;
+    }
+    if (smallest == INFINITY) {
+      // The two sides never part by 1e-4: a square-root steepness that the backward steps
+      // after it stretched beyond a step at the resolution of sigma (next to tau_C).
+      ++steep;
+      continue;
+    }
+    EXPECT_LT(smallest, 1e-3) << "split at sigma " << left.s;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5);
+  EXPECT_LE(steep, 2);
+}
+
 TEST(InvariantManifold, TheSeedDistanceDoesNotMatter) {
   // The invariant parabola is exact only as d -> 0; P^-1 attracts towards the manifold,
   // so seeds at d0 = 1e-3 and 2.5e-4 give the same curve (to the tracking resolution).
