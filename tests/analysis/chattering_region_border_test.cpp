@@ -7,6 +7,7 @@
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/threshold.hpp"
+#include "chatter/real_types.hpp"
 
 namespace chatter {
 namespace {
@@ -16,6 +17,11 @@ TEST(ChatteringRegion, Fig10ItsBorderRunsFromTauDBackToTauC) {
   const auto icr = find_chattering_region(map);
   ASSERT_TRUE(icr.has_value());
   EXPECT_NEAR(icr->tau_c, -0.2503, 1e-3);  // measured here: in the lift-off phase one period before tau_D
+  // tau_C bisected on the dynamics: double agrees with quad far beyond the tracked arc's last
+  // point (5e-7 off in double).
+  const auto icr_quad = find_chattering_region(impact_map<quad>(parameters<quad>(quad(1.4), quad(0.8))));
+  ASSERT_TRUE(icr_quad.has_value());
+  EXPECT_NEAR(icr->tau_c, static_cast<double>(icr_quad->tau_c), 1e-12);
   EXPECT_GT(icr->area(), 0.05);
   EXPECT_LT(icr->area(), 0.2);
   // Below kappa_hat there is none: the manifold does not come back to w = 0.

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/invariant_manifold.hpp"
 
 namespace chatter {
@@ -17,7 +18,7 @@ template <real_number Real>
 struct chattering_region_border {
   // The arc from (tau_D, 0) back to (tau_C, ~0), absolute phases (tau_C < tau_D < tau_C + 1).
   std::vector<impact_state<Real>> arc;
-  Real tau_c;
+  Real tau_c;  // where the arc meets the zero-velocity line, bisected dynamically (refine_tau_c)
   Real tau_d;
 
   // Whether x (any period) lies in the region; the zero-velocity segment [tau_C, tau_D] counts.
@@ -53,6 +54,28 @@ struct chattering_region_border {
   }
 };
 
+// tau_C to the precision of the type. The tracked arc meets w = 0 like a square root, so its
+// last point is only a few digits from (tau_C, 0). But tau_C is also where the zero-velocity
+// line enters the region: from (tau, 0) just after it the ball lifts off, lands and comes to
+// rest before tau_D; just before it, not. Bisection on that (dynamic) test, in a bracket of
+// 1e-3 around the tracked value; if the bracket does not hold, the tracked value stays.
+template <real_number Real>
+Real refine_tau_c(const impact_map<Real>& map, const Real& tracked) {
+  auto inside = [&](const Real& tau) {
+    return chatters_before_detachment(map, impact_state<Real>{tau, Real(0)}, 100000).in_region();
+  };
+  const Real lowest = map.phases().tau_d - Real(1) + tolerance<Real>::phase_snap(tracked);
+  Real lo = tracked - Real(1) / 1000, hi = tracked + Real(1) / 1000;
+  if (lo < lowest) lo = lowest;
+  if (inside(lo) || !inside(hi)) return tracked;
+  for (int i = 0; i < precision_bits<Real>() + 4; ++i) {
+    const Real mid = (lo + hi) / 2;
+    if (!(mid > lo && mid < hi)) break;
+    (inside(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 // The ICR's border from the manifold's first branch, tracked until it breaks. Empty if that
 // branch does not end on the zero-velocity line within max_levels backward iterates (for
 // kappa < kappa_hat the manifold is an open curve that never comes back down).
@@ -75,11 +98,11 @@ std::optional<chattering_region_border<Real>> find_chattering_region(const impac
   // w there is a few digits from zero (it falls like a square root of the distance in sigma).
   const bool on_zero_line = end.w < Real(1e-4) && phase > map.phases().tau_d && phase < map.phases().tau_a;
   if (!on_zero_line || !(end.tau < map.phases().tau_d && end.tau > map.phases().tau_d - Real(1))) return std::nullopt;
-  chattering_region_border<Real> out{{}, end.tau, map.phases().tau_d};
+  chattering_region_border<Real> out{{}, refine_tau_c(map, end.tau), map.phases().tau_d};
   out.arc.reserve(branch.size() + 2);
   out.arc.push_back({map.phases().tau_d, Real(0)});
   for (const curve_point<Real>& p : branch) out.arc.push_back(p.x);
-  out.arc.push_back({end.tau, Real(0)});
+  out.arc.push_back({out.tau_c, Real(0)});
   return out;
 }
 
