@@ -182,6 +182,12 @@ expect_error "manifold levels 0" "" manifold --kappa 1.4 --r 0.8 --levels 0
 expect_error "manifold seed distance" "" manifold --kappa 1.4 --r 0.8 --seed-distance 0
 expect_error "manifold w-max" "" manifold --kappa 1.4 --r 0.8 --w-max -1
 expect_error "manifold step" "" manifold --kappa 1.4 --r 0.8 --step 1
+expect_error "manifold w-max nan" "" manifold --kappa 1.4 --r 0.8 --w-max nan
+expect_error "manifold step nan" "" manifold --kappa 1.4 --r 0.8 --step nan
+expect_error "manifold phase-from inf" "" manifold --kappa 1.4 --r 0.8 --phase-from inf
+expect_error "discontinuity w-min nan" "" discontinuity --kappa 2 --r 0.8 --w-min nan
+expect_error "icr w-max nan" "" icr --kappa 1.4 --r 0.8 --w-max nan
+expect_error "icr grid nan" "" icr --kappa 1.4 --r 0.8 --preimages 1 --grid nanx3
 expect_error "manifold plot extension" "" manifold --kappa 1.4 --r 0.8 --plot "$tmp/m.pdf"
 [ ! -e "$tmp/m.pdf" ] && pass || fail "manifold wrote a figure on bad input"
 "$chatter" manifold --kappa 1.4 --r 0.8 --levels 52 --plot "$tmp/m.png" >"$tmp/m.csv" 2>"$tmp/m.err" && pass || fail "manifold run"
