@@ -97,7 +97,10 @@ std::int64_t impacts_to_underflow(const Real& w, const Real& r) {
 template <real_number Real>
 class zeno_map {
  public:
-  zeno_map(impact_map<Real> map, zeno_policy policy) : map_(std::move(map)), policy_(policy) {}
+  // The underflow level is computed once: it costs an ldexp that GCC cannot fold (it sets
+  // errno in double), 4 % of a plain iteration's instructions if done per step.
+  zeno_map(impact_map<Real> map, zeno_policy policy)
+      : map_(std::move(map)), policy_(policy), underflow_(underflow_level<Real>()) {}
 
   const impact_map<Real>& map() const { return map_; }
   zeno_policy policy() const { return policy_; }
@@ -109,7 +112,7 @@ class zeno_map {
       if (tail > zero) return accumulate(x.tau + tail, tail, impacts_to_underflow(x.w, map_.params().r()));
     }
     step_result<Real> s = map_.forward(x);
-    if (s.state.w > zero && s.state.w < underflow_level<Real>()) {
+    if (s.state.w > zero && s.state.w < underflow_) {
       // Deeper than the type resolves (resolve and stall reach this only where c
       // is tiny, next to a detachment phase): the accumulation point is here.
       return accumulate(s.state.tau, s.flight_time, 0);
@@ -125,6 +128,7 @@ class zeno_map {
 
   impact_map<Real> map_;
   zeno_policy policy_;
+  Real underflow_;
 };
 
 }  // namespace chatter
