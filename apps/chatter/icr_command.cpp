@@ -19,9 +19,10 @@ void setup_icr(CLI::App& app, icr_options& o) {
   app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g (>= kappa_hat for the region to exist)")
       ->required();
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--levels", o.levels, "Backward iterates of the manifold to search for its return to w = 0 (1 to 400)")
-      ->check(CLI::Range(1, 400))
-      ->capture_default_str();
+  app.add_option("--levels", o.levels,
+                 "Backward iterates of the manifold to search for its return to w = 0 (1 to 5000; default: enough for r, "
+                 "208 at r = 0.8)")
+      ->check(CLI::Range(1, 5000));
   app.add_flag("--test", o.test, "Read states 'tau,w' from stdin and tell for each whether it lies in the region");
   app.add_option("--preimages", o.preimages,
                  "Write the entry index (0: in the region, j: in its j-th pre-image) on a grid of states, up to this j")
@@ -75,7 +76,7 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
       throw error(fmt::format("--kappa '{}': the invariant manifold from (tau_D, 0) does not come back to w = 0 within {} "
                               "levels, so there is no invariant chattering region (it exists for kappa >= kappa_hat; "
                               "chatter threshold gives kappa_hat)",
-                              o.kappa, o.levels));
+                              o.kappa, o.levels > 0 ? o.levels : chattering_region_levels(map, Real(1) / 1000)));
     }
     const double tau_c = static_cast<double>(icr->tau_c);
     std::string text;

@@ -10,7 +10,7 @@ namespace chatter::cli {
 struct icr_options {
   std::string kappa;
   std::string r;
-  int levels = 200;
+  int levels = 0;  // 0: enough for r (chattering_region_levels)
   bool test = false;
   int preimages = -1;  // -1: no grid
   std::string grid = "480x240";

@@ -35,9 +35,15 @@ TEST(ChatteringRegion, ItAppearsAtKappaHat) {
   // They agree to 1e-5 relative; at 1e-7 the arc spans all but a sliver of the period and meets
   // the zero line next to (tau_D - 1, 0), where the tracker's resolution decides.
   const double k = kappa_hat(0.8).estimate();
-  for (double r : {1e-4, 1e-5}) {
-    EXPECT_TRUE(find_chattering_region(impact_map<double>(parameters<double>(k * (1 + r), 0.8)), 300).has_value()) << r;
-    EXPECT_FALSE(find_chattering_region(impact_map<double>(parameters<double>(k * (1 - r), 0.8)), 300).has_value()) << r;
+  for (double e : {1e-4, 1e-5}) {
+    EXPECT_TRUE(find_chattering_region(impact_map<double>(parameters<double>(k * (1 + e), 0.8))).has_value()) << e;
+    EXPECT_FALSE(find_chattering_region(impact_map<double>(parameters<double>(k * (1 - e), 0.8))).has_value()) << e;
+  }
+  // The same for other r (the default search depth follows r: 900 levels at r = 0.95).
+  for (double r : {0.3, 0.95}) {
+    const double kr = kappa_hat(r).estimate();
+    EXPECT_TRUE(find_chattering_region(impact_map<double>(parameters<double>(kr * (1 + 1e-3), r))).has_value()) << r;
+    EXPECT_FALSE(find_chattering_region(impact_map<double>(parameters<double>(kr * (1 - 1e-3), r))).has_value()) << r;
   }
 }
 

@@ -76,15 +76,26 @@ Real refine_tau_c(const impact_map<Real>& map, const Real& tracked) {
   return hi;
 }
 
+// Backward levels enough for the manifold to grow from d0 to the size of a period, four times
+// over: the curve grows by 1 / (1 - Theta_inf) per level, 1.14 at r = 0.8 (208 levels) but
+// only 1.03 at r = 0.95 (900).
+template <real_number Real>
+int chattering_region_levels(const impact_map<Real>& map, const Real& seed_distance) {
+  using std::log;
+  const Real g = Real(1) - lambda_theta(lambda_fixed_point(map.params().r()));
+  return static_cast<int>(std::ceil(4 * static_cast<double>(log(seed_distance) / log(g))));
+}
+
 // The ICR's border from the manifold's first branch, tracked until it breaks. Empty if that
-// branch does not end on the zero-velocity line within max_levels backward iterates (for
-// kappa < kappa_hat the manifold is an open curve that never comes back down).
+// branch does not end on the zero-velocity line within max_levels backward iterates (0: as
+// chattering_region_levels; for kappa < kappa_hat the manifold is an open curve that never
+// comes back down).
 template <real_number Real>
 std::optional<chattering_region_border<Real>> find_chattering_region(const impact_map<Real>& map,
-                                                                      int max_levels = 200,
+                                                                      int max_levels = 0,
                                                                       const tracking_settings& tracking = {}) {
   manifold_settings<Real> s;
-  s.levels = max_levels;
+  s.levels = max_levels > 0 ? max_levels : chattering_region_levels(map, s.seed_distance);
   s.view.w_max = 4;  // the arc stays far below (w < 0.3 at kappa = 1.4); beyond, the branch counts as gone
   s.tracking = tracking;
   s.tracking.first_branch_only = true;
