@@ -14,7 +14,8 @@ namespace chatter::cli {
 void setup_manifold(CLI::App& app, manifold_options& o) {
   app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g, > 1")->required();
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--levels", o.levels, "Backward iterates of the fundamental domain on the invariant parabola (1 to 400)")
+  app.add_option("--levels", o.levels, "Backward iterates of the fundamental domain on the invariant parabola (1 to 400); the curve grows by "
+                 "1 / (1 - Theta_inf) per level, 1.14 at r = 0.8 but 1.03 at r = 0.95")
       ->check(CLI::Range(1, 400))
       ->capture_default_str();
   app.add_option("--seed-distance", o.seed_distance, "Distance tau_D - tau where the fundamental domain starts")
