@@ -10,16 +10,40 @@
 // instant before tau_inf. "Not within max_index" is exact as well: once the first state of the
 // current block of states (those sharing a next detachment instant) has index > max_index,
 // none before it was in the ICR.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 #include <string_view>
 
 #include "chatter/accumulation.hpp"
-#include "chatter/analysis/chattering_region.hpp"
+#include "chatter/model/phase.hpp"
+#include "chatter/roots/tolerance.hpp"
 #include "chatter/iterate.hpp"
 #include "chatter/sweep/parallel.hpp"
 
 namespace chatter {
+
+// The smallest detachment instant tau_D + k > tau; within the phase snap of one counts as at it.
+template <real_number Real>
+Real next_detachment(const phase_geometry<Real>& g, const Real& tau) {
+  using std::floor;
+  return g.tau_d + floor(tau - g.tau_d + tolerance<Real>::phase_snap(tau)) + 1;
+}
+
+// Its k, as an integer (orbits that count periods compare these exactly).
+template <real_number Real>
+std::int64_t next_detachment_index(const phase_geometry<Real>& g, const Real& tau) {
+  using std::floor;
+  return static_cast<std::int64_t>(floor(tau - g.tau_d + tolerance<Real>::phase_snap(tau))) + 1;
+}
+
+// The smallest detachment instant tau_D + k >= tau (within the phase snap): where a ball
+// that came to rest at tau lifts off again.
+template <real_number Real>
+Real detachment_at_or_after(const phase_geometry<Real>& g, const Real& tau) {
+  using std::ceil;
+  return g.tau_d + ceil(tau - g.tau_d - tolerance<Real>::phase_snap(tau));
+}
 
 enum class entry_status {
   entered,     // the orbit enters the ICR at index <= max_index
@@ -40,8 +64,10 @@ template <real_number Real>
 struct chattering_entry_result {
   entry_status status = entry_status::undecided;
   std::int64_t index = -1;   // entered: impacts from x before the first state in the ICR
-  Real tau_inf{};            // entered or not_within: the first accumulation point (if reached)
+  Real tau_inf{};            // the first accumulation point, if reached (undecided: its tail ran past tau_D)
   std::int64_t impacts = 0;  // explicit impacts computed
+  impact_state<Real> last_state{};  // the last state reached (x itself before any impact)
+  event last = event::flight;       // the event of the last step taken
 };
 
 // Impacts allowed past max_index before giving up: one chattering episode takes about
@@ -57,21 +83,23 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
   if (max_index < 0) throw error("chattering entry: the largest index must be >= 0");
   const phase_geometry<Real>& g = map.phases();
   chattering_entry_result<Real> out;
+  out.last_state = x;
   std::int64_t block = next_detachment_index(g, x.tau);  // next detachment of the latest state
   std::int64_t first_of_block = 0;
-  impact_state<Real> previous = x;
   const zeno_map<Real> z{map, zeno_policy::resolve};
-  iterate_periodic<Real>(z, x, max_index + 1 + entry_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
+  const orbit_end<Real> end = iterate_periodic<Real>(
+      z, x, max_index + 1 + entry_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
+    out.last = s.what;
     if (s.what == event::accumulation || s.what == event::stick) {
       // A stick is a rest from a state with w = 0 (a grazing landing, or x itself).
-      out.tau_inf = s.what == event::stick ? previous.tau : s.state.tau;
+      out.tau_inf = s.what == event::stick ? out.last_state.tau : s.state.tau;
       if (out.tau_inf > g.tau_d + Real(block)) return false;  // a tail past tau_D: undecided
       out.index = first_of_block;
       out.status = first_of_block <= max_index ? entry_status::entered : entry_status::not_within;
       return false;
     }
     out.impacts = n;
-    previous = s.state;
+    out.last_state = s.state;
     const std::int64_t k = next_detachment_index(g, s.state.tau);
     if (k != block) {
       block = k;
@@ -83,6 +111,7 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
     }
     return static_cast<bool>(on_impact(n, s.state));
   });
+  if (end.last == event::escape) out.last = event::escape;
   return out;
 }
 

@@ -14,36 +14,13 @@
 #include <cmath>
 #include <cstdint>
 
-#include "chatter/accumulation.hpp"
+#include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
-#include "chatter/iterate.hpp"
 #include "chatter/model/phase.hpp"
 #include "chatter/roots/tolerance.hpp"
 
 namespace chatter {
-
-// The smallest detachment instant tau_D + k > tau; within the phase snap of one counts as at it.
-template <real_number Real>
-Real next_detachment(const phase_geometry<Real>& g, const Real& tau) {
-  using std::floor;
-  return g.tau_d + floor(tau - g.tau_d + tolerance<Real>::phase_snap(tau)) + 1;
-}
-
-// Its k, as an integer (orbits that count periods compare these exactly).
-template <real_number Real>
-std::int64_t next_detachment_index(const phase_geometry<Real>& g, const Real& tau) {
-  using std::floor;
-  return static_cast<std::int64_t>(floor(tau - g.tau_d + tolerance<Real>::phase_snap(tau))) + 1;
-}
-
-// The smallest detachment instant tau_D + k >= tau (within the phase snap): where a ball
-// that came to rest at tau lifts off again.
-template <real_number Real>
-Real detachment_at_or_after(const phase_geometry<Real>& g, const Real& tau) {
-  using std::ceil;
-  return g.tau_d + ceil(tau - g.tau_d - tolerance<Real>::phase_snap(tau));
-}
 
 enum class region_verdict {
   inside,     // the orbit comes to rest by the next detachment instant
@@ -71,38 +48,32 @@ Real detachment_resolution(const Real& detachment) {
   return 64 * tolerance<Real>::phase_snap(detachment);
 }
 
-// The dynamic ICR membership test of x, with at most `budget` steps of the map.
+// The dynamic ICR membership test of x, with at most `budget` steps of the map: x is in the
+// region iff its entry index (chattering_entry.hpp) is 0. On top of it: the border (an impact
+// within detachment_resolution below the detachment instant is undecided, not followed for
+// ever), and a summed tail that runs past the detachment instant counts as outside.
 template <real_number Real>
 chattering_region_test<Real> chatters_before_detachment(const impact_map<Real>& map, const impact_state<Real>& x,
                                                         std::int64_t budget) {
   if (!map.phases().lifts_off) throw error("chattering region: needs kappa > 1 (a detachment phase)");
   if (budget < 1) throw error("chattering region: the impact budget must be >= 1");
-  const phase_geometry<Real>& g = map.phases();
-  const Real detachment = next_detachment(g, x.tau);
+  const Real detachment = next_detachment(map.phases(), x.tau);
   const Real resolution = detachment_resolution(detachment);
-  chattering_region_test<Real> t{region_verdict::undecided, x.tau, detachment, 0, event::flight};
-  impact_state<Real> previous = x;
-  const zeno_map<Real> z{map, zeno_policy::resolve};
-  const orbit_end<Real> end = iterate_periodic<Real>(z, x, budget, [&](std::int64_t n, const step_result<Real>& s) {
-    t.last = s.what;
-    if (s.what == event::accumulation || s.what == event::stick) {
-      // A stick starts from rest at the previous state (x itself, or a grazing landing).
-      t.tau_inf = s.what == event::stick ? previous.tau : s.state.tau;
-      t.impacts = n - 1;
-      t.verdict = t.tau_inf <= detachment ? region_verdict::inside : region_verdict::outside;
-      return false;
-    }
-    t.impacts = n;
-    t.tau_inf = s.state.tau;
-    previous = s.state;
-    if (s.state.tau > detachment) {
-      t.verdict = region_verdict::outside;
-      return false;
-    }
-    if (detachment - s.state.tau < resolution) return false;  // undecided: on the border
-    return true;
-  });
-  if (end.last == event::escape) t.last = event::escape;
+  const chattering_entry_result<Real> e =
+      chattering_entry(map, x, 0, [&](std::int64_t n, const impact_state<Real>& y) {
+        return n < budget && !(detachment - y.tau < resolution);
+      });
+  const bool rested = e.last == event::accumulation || e.last == event::stick;
+  chattering_region_test<Real> t{region_verdict::undecided, rested ? e.tau_inf : e.last_state.tau, detachment,
+                                 e.impacts, e.last};
+  if (e.status == entry_status::entered) {
+    t.verdict = region_verdict::inside;
+  } else if (e.status == entry_status::not_within) {
+    // Past the detachment instant; an impact within the phase snap below it stays undecided.
+    if (e.last_state.tau > detachment) t.verdict = region_verdict::outside;
+  } else if (rested && e.tau_inf > detachment) {
+    t.verdict = region_verdict::outside;
+  }
   return t;
 }
 
