@@ -22,6 +22,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(MPFR REQUIRED)
 find_package(Quadmath REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Arb REQUIRED)
 
 add_library(chatter_warnings INTERFACE)
 # -Wno-restrict: GCC 12 warns inside Boost.Multiprecision's string formatting, a known false positive.
@@ -34,13 +35,16 @@ add_library(chatter
   src/instantiate_quad.cpp
   src/instantiate_mpfr50.cpp
   src/instantiate_mpfr_dynamic.cpp
+  src/instantiate_ball.cpp
+  src/ball.cpp
+  src/analysis/proven_return_number.cpp
   src/io/real_text.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(chatter PUBLIC cxx_std_20)
-target_link_libraries(chatter PUBLIC Boost::headers MPFR::MPFR Quadmath::Quadmath PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
+target_link_libraries(chatter PUBLIC Boost::headers Arb::Arb MPFR::MPFR Quadmath::Quadmath PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
 
 if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
   add_subdirectory(plot)
@@ -68,7 +72,7 @@ endif()
 include(CMakePackageConfigHelpers)
 install(TARGETS chatter EXPORT chatterTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES cmake/FindMPFR.cmake cmake/FindQuadmath.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
+install(FILES cmake/FindArb.cmake cmake/FindMPFR.cmake cmake/FindQuadmath.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
 install(EXPORT chatterTargets NAMESPACE chatter:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
 configure_package_config_file(cmake/chatterConfig.cmake.in ${PROJECT_BINARY_DIR}/chatterConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)

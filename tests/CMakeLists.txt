@@ -11,13 +11,15 @@ endfunction()
 
 chatter_test(model_tests model/phase_test.cpp model/flight_test.cpp model/parameters_test.cpp)
 chatter_test(roots_tests roots/bracketed_newton_test.cpp roots/first_landing_test.cpp)
-chatter_test(impact_map_tests impact_map_test.cpp impact_map_precision_test.cpp iterate_test.cpp)
+chatter_test(impact_map_tests impact_map_test.cpp impact_map_precision_test.cpp iterate_test.cpp impact_map_ball_test.cpp)
+chatter_test(ball_tests ball_test.cpp)
 chatter_test(accumulation_tests accumulation_test.cpp)
 chatter_test(time_tests time/moreau_test.cpp time/motion_test.cpp)
 chatter_test(analysis_tests analysis_brute_force_test.cpp analysis_periodic_orbits_test.cpp analysis_lambda_map_test.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(analysis_tests PRIVATE Threads::Threads)
-chatter_test(analysis_return_tests analysis_return_number_test.cpp analysis_threshold_test.cpp)
+chatter_test(analysis_return_tests analysis_return_number_test.cpp analysis_threshold_test.cpp
+             analysis/proven_return_number_test.cpp)
 target_link_libraries(analysis_return_tests PRIVATE Threads::Threads)
 chatter_test(io_tests io/real_text_test.cpp)
 

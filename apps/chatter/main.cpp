@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
                  simulate);
 
   return_number_options return_number;
-  setup_return_number(*app.add_subcommand("return-number", "Return number R(kappa) of the detachment trajectory, with its reliability"),
-                      return_number);
+  CLI::App* return_number_app =
+      app.add_subcommand("return-number", "Return number R(kappa) of the detachment trajectory, with its reliability");
+  setup_return_number(*return_number_app, return_number);
   threshold_options threshold;
   setup_threshold(*app.add_subcommand("threshold", "The threshold kappa_hat(r) and its curve"), threshold);
 
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("manifold")) run_manifold(manifold, std::cout);
     if (app.got_subcommand("discontinuity")) run_discontinuity(discontinuity, std::cout);
     if (app.got_subcommand("icr")) run_icr(icr, std::cin, std::cout);
-    if (app.got_subcommand("return-number")) run_return_number(return_number, std::cout);
+    if (app.got_subcommand("return-number")) run_return_number(return_number, std::cout, *return_number_app);
     if (app.got_subcommand("threshold")) run_threshold(threshold, std::cout);
     std::cout.flush();
     return 0;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <ostream>
 
+#include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/analysis/return_number.hpp"
 #include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
@@ -24,7 +25,10 @@ void setup_return_number(CLI::App& app, return_number_options& o) {
       ->capture_default_str();
   app.add_option("--precision", o.precision,
                  "LOW,HIGH: the orbit in LOW (double, long-double, quad), checked against HIGH (long-double, quad, "
-                 "mpfr50 or mpfr:D with D digits) with more bits")
+                 "mpfr50 or mpfr:D with D digits) with more bits; or auto: proven on balls")
+      ->capture_default_str();
+  app.add_option("--max-digits", o.max_digits, "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
+      ->check(CLI::Range(20, 100000))
       ->capture_default_str();
   app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it")
       ->check(CLI::Range(0, 1024));
@@ -41,7 +45,20 @@ void setup_return_number(CLI::App& app, return_number_options& o) {
       "  period        excitation periods of the resulting periodic motion with repeated chattering\n"
       "  R_high, status_high   the HIGH orbit's own outcome; 'stopped' where it parted from the LOW one\n"
       "  agreed        impacts on which the two orbits agree\n"
-      "A summary (the converged fraction) goes to standard error.");
+      "A summary (the converged fraction) goes to standard error.\n"
+      "\n"
+      "--precision auto proves R on balls (Arb): kappa and r are the decimals as typed, enclosed at each working\n"
+      "precision, never rounded through double; the grid points of A:B:N are A + i (B - A) / (N - 1) at that\n"
+      "precision. Every decision up to the answer (each flight's first root, each accumulation point, the\n"
+      "chattering region's test) is made on enclosures; a run that cannot decide one is repeated with twice the\n"
+      "digits, from an estimate made by a double run, up to --max-digits. Writes CSV\n"
+      "'kappa,R,status,proven,digits,tau_inf,tau_inf_radius,period,impacts,reason':\n"
+      "  status        returned, no-return (R > R_max, proven) or undecided\n"
+      "  proven        1 iff the status was decided with every step on balls (agreement of two precisions never\n"
+      "                sets it)\n"
+      "  digits        working decimal digits of the deciding run (of the last one tried if undecided)\n"
+      "  tau_inf       the accumulation point, every digit shown proven (to 1 unit in the last), and its radius\n"
+      "  impacts       explicit impacts of the deciding run; reason: why the last run was undecided");
 }
 
 namespace {
@@ -117,12 +134,112 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
       results.size(), returned, o.max_impacts, no_return, o.precision, converged, 100.0 * static_cast<double>(converged) / n);
 }
 
+
+// The decimal texts of --kappa (one value or A:B:N) with their rules checked on enclosures.
+std::vector<decimal_parameter> kappa_decimals(const std::string& text) {
+  std::vector<decimal_parameter> grid;
+  if (text.find(':') != std::string::npos) {
+    const linear_grid<double> g = parse_option_grid<double>(text);  // the form, N and its rules
+    const auto c1 = text.find(':');
+    const auto c2 = text.find(':', c1 + 1);
+    grid = decimal_grid(text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), g.n);
+  } else {
+    parse_option<double>("--kappa", text);
+    grid = {{text, text, 0, 1}};
+  }
+  // Decimals of n digits are told apart from 1 with about 3.4 n bits.
+  const precision_scope<ball> scope(static_cast<unsigned>(text.size() + 20));
+  for (const decimal_parameter& end : {grid.front(), grid.back()}) {
+    if (!(end.enclose() > ball(1))) {
+      throw error("--kappa '" + text + "': every kappa must be > 1 (the return number needs a detachment phase)");
+    }
+  }
+  if (grid.size() > 1 && !(ball::from_decimal(grid.front().first) < ball::from_decimal(grid.front().last))) {
+    throw error("--kappa '" + text + "': the range must run upwards, A < B");
+  }
+  return grid;
+}
+
+decimal_parameter r_decimal(const std::string& text) {
+  parse_option<double>("--r", text);
+  const precision_scope<ball> scope(static_cast<unsigned>(text.size() + 20));
+  if (!parameters<ball>::valid_r(ball::from_decimal(text))) throw error("--r '" + text + "': " + parameters<double>::r_rule);
+  return {text, text, 0, 1};
+}
+
+void run_proven(const return_number_options& o, std::ostream& out) {
+  const decimal_parameter r = r_decimal(o.r);
+  const std::vector<decimal_parameter> kappa = kappa_decimals(o.kappa);
+  std::unique_ptr<output_file> file = open_output(o.out);
+  std::unique_ptr<output_file> figure_file = open_figure(o.plot);
+  progress_bar bar("return-number");
+  const std::vector<proven_return> results = proven_return_number_sweep(
+      kappa, r, o.max_impacts, precision_ladder{o.max_digits, 0}, thread_count(o.threads),
+      [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+  fmt::memory_buffer text;
+  fmt::format_to(std::back_inserter(text), "kappa,R,status,proven,digits,tau_inf,tau_inf_radius,period,impacts,reason\n");
+  std::int64_t proven = 0, returned = 0, no_return = 0;
+  int most_digits = 0;
+  std::vector<double> xr, yr, xn, yn, xu, yu;
+  const double top = std::log10(1.0 + static_cast<double>(o.max_impacts));
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const proven_return& x = results[i];
+    const bool ret = x.proven && x.status == return_status::returned;
+    const std::string k = kappa[i].count == 1 ? kappa[i].first : [&] {
+      const precision_scope<ball> scope(30);
+      return midpoint_text(kappa[i].enclose(), 17);
+    }();
+    std::string reason = x.reason;
+    for (char& c : reason) if (c == ',') c = ';';
+    fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{},{},{},{}\n", k, ret ? std::to_string(x.R) : "",
+                   to_string(x.status), x.proven ? 1 : 0, x.digits, ret ? midpoint_text(x.tau_inf, 25) : "",
+                   ret ? radius_text(x.tau_inf) : "", ret ? std::to_string(x.period) : "", x.impacts, reason);
+    proven += x.proven;
+    returned += ret;
+    no_return += x.proven && x.status == return_status::no_return;
+    most_digits = std::max(most_digits, x.digits);
+    const double kd = kappa[i].estimate();
+    if (ret) {
+      xr.push_back(kd);
+      yr.push_back(std::log10(1.0 + static_cast<double>(x.R)));
+    } else if (x.proven) {
+      xn.push_back(kd);
+      yn.push_back(top + 0.25);
+    } else {
+      xu.push_back(kd);
+      yu.push_back(-0.1);
+    }
+  }
+  if (figure_file) {
+    const double lo = kappa.front().estimate(), hi = kappa.back().estimate();
+    plot::figure f(fmt::format("proven return number R, r = {}, R_max = {}: {} of {} proven", o.r, o.max_impacts, proven,
+                               results.size()),
+                   {lo, hi > lo ? hi : lo + 0.01, "κ"}, {-0.3, top + 0.5, "log10(1 + R)"});
+    f.points(xr, yr, {0.1, 0.25, 0.8}, 2.2, "proven R");
+    f.points(xn, yn, {0.8, 0.1, 0.1}, 1.8, "proven no return (R > R_max)");
+    f.points(xu, yu, {0.95, 0.55, 0.15}, 1.8, "undecided");
+    save_figure(f, *figure_file);
+  }
+  std::ostream& sink = file ? file->stream() : out;
+  sink.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (file) file->commit();
+  const double n = static_cast<double>(results.size());
+  std::cerr << fmt::format(
+      "return-number: {} kappa values, {} proven ({:.1f}%): {} returned, {} no return within R_max = {}; {} undecided; "
+      "up to {} digits\n",
+      results.size(), proven, 100.0 * static_cast<double>(proven) / n, returned, no_return, o.max_impacts,
+      results.size() - static_cast<std::size_t>(proven), most_digits);
+}
+
 }  // namespace
 
-void run_return_number(const return_number_options& o, std::ostream& out) {
+void run_return_number(const return_number_options& o, std::ostream& out, const CLI::App& app) {
+  const bool max_digits_given = app.count("--max-digits") > 0;
+  if (o.precision == "auto") return run_proven(o, out);
+  if (max_digits_given) throw error("--max-digits " + std::to_string(o.max_digits) + ": needs --precision auto");
   const auto comma = o.precision.find(',');
   if (comma == std::string::npos) {
-    throw error("--precision '" + o.precision + "': give two precisions LOW,HIGH, for example double,quad");
+    throw error("--precision '" + o.precision + "': give two precisions LOW,HIGH, for example double,quad, or auto");
   }
   const precision_choice low = parse_precision_choice("--precision", o.precision.substr(0, comma));
   const precision_choice high = parse_precision_choice("--precision", o.precision.substr(comma + 1));

@@ -19,6 +19,7 @@
 // Summing the geometric series to second order gives the time to the accumulation point
 //   T = w / (c (1 - r)) - beta (w^2 / c) [2 r / ((1 - r)(1 - r^2)) + 1 / (1 - r^2)] + O(q^2 T),
 // q = 2 pi kappa w / c^2. The tail is used once q^2 < eps, so its error is below eps T.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -57,6 +58,55 @@ Real underflow_level() {
   return own > floor_ ? own : floor_;
 }
 
+// The proven tail (enclosures, design.md section 5). While every flight of the tail stays in a
+// window [tau, tau + W] on which c lies in [c_lo, c_hi] with c_lo > 0, a flight from velocity w
+// lasts s in [w / c_hi, w / c_lo] (xi'' = -2c), and with |c'| <= D = 2 pi kappa its landing
+// velocity differs from w by at most (5/3) D s^2, so w_(n+1) lies in r w_n [1 - g w_0, 1 + g w_0],
+// g = (5/3) D / c_lo^2. Summing the two geometric series,
+//   T in [w_0 / (c_hi (1 - rho_lo)), w_0 / (c_lo (1 - rho_hi))],  rho = r (1 -+ g w_0),
+// valid once rho_hi < 1 and the upper end is within W (then, by induction, every flight is).
+// The enclosure's relative width is about 23 q (q = 2 pi kappa w / c^2); it is taken once that
+// is below 2^-min(64, bits / 2) (tau_inf keeps that many bits) or the tail is no wider than the
+// phase's own radius (a state whose radius has grown gains nothing from more impacts).
+template <real_number Real>
+Real proven_chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
+  using std::ldexp;
+  const Real zero(0);
+  const Real one(1);
+  if (!certainly_greater(x.w, zero)) return zero;
+  const Real& kappa = p.kappa();
+  const Real& r = p.r();
+  const int tail_bits = std::min(64, precision_bits<Real>() / 2);
+  // Refuse shallow states on point estimates first.
+  Real sin_start;
+  Real cos_start;
+  sin_cos_pi(Real(2 * point_estimate(x.tau)), sin_start, cos_start);
+  const Real c0 = point_estimate(Real(one + kappa * sin_start));
+  if (!(c0 > zero)) return zero;
+  const Real q = point_estimate(Real(two_pi<Real>() * kappa * point_estimate(x.w) / (c0 * c0)));
+  if (!(q < ldexp(one, -tail_bits - 5))) return zero;
+  const Real w_hi = upper_bound(x.w);
+  const Real window = upper_bound(Real(4 * w_hi / (c0 * (one - point_estimate(r)))));
+  Real sin_window;
+  Real cos_window;
+  sin_cos_pi(Real(2 * (x.tau + hull(zero, window))), sin_window, cos_window);
+  const Real c_window = one + kappa * sin_window;
+  const Real c_lo = lower_bound(c_window);
+  const Real c_hi = upper_bound(c_window);
+  if (!certainly_greater(c_lo, zero)) return zero;
+  const Real g = 10 * pi<Real>() * kappa / (3 * c_lo * c_lo);
+  const Real rho_hi = r * (one + g * w_hi);
+  const Real rho_lo = r * (one - g * w_hi);
+  if (!certainly_less(rho_hi, one)) return zero;
+  const Real t_hi = upper_bound(Real(w_hi / (c_lo * (one - rho_hi))));
+  const Real t_lo = lower_bound(Real(lower_bound(x.w) / (c_hi * (one - rho_lo))));
+  if (!certainly_less(t_hi, window) || !certainly_greater(t_lo, zero)) return zero;
+  // Deep enough: the tail is known to tail_bits, or no worse than the phase it adds to.
+  const Real width = point_estimate(Real(t_hi - t_lo));
+  if (!(width < point_estimate(Real(ldexp(t_lo, -tail_bits))) || width < point_estimate(radius(x.tau)))) return zero;
+  return hull(t_lo, t_hi);
+}
+
 // The time from (tau, w) to the accumulation point, if the chattering is deep enough
 // for the asymptotic tail to hold to the type's precision; 0 otherwise.
 template <real_number Real>
@@ -64,6 +114,7 @@ Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
   using std::cos;
   using std::sin;
   using std::sqrt;
+  if constexpr (is_enclosure_v<Real>) return proven_chattering_tail(p, x);
   const Real zero(0);
   if (!(x.w > zero)) return zero;
   // c <= 1 + kappa, so q >= 2 pi kappa w / (1 + kappa)^2: most impacts are refused
@@ -112,7 +163,9 @@ class zeno_map {
       if (tail > zero) return accumulate(x.tau + tail, tail, impacts_to_underflow(x.w, map_.params().r()));
     }
     step_result<Real> s = map_.forward(x);
-    if (s.state.w > zero && s.state.w < underflow_) {
+    if (s.what == event::undecided) return s;
+    // (Enclosures prove their accumulation points in the tail instead.)
+    if (!is_enclosure_v<Real> && certainly_greater(s.state.w, zero) && certainly_less(s.state.w, underflow_)) {
       // Deeper than the type resolves (resolve and stall reach this only where c
       // is tiny, next to a detachment phase): the accumulation point is here.
       return accumulate(s.state.tau, s.flight_time, 0);

@@ -1,6 +1,7 @@
 #pragma once
 // Everything of the library, with the precisions it is compiled for.
 #include "chatter/accumulation.hpp"
+#include "chatter/ball.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/io/real_text.hpp"
@@ -23,5 +24,6 @@ extern template class impact_map<long double>;
 extern template class impact_map<quad>;
 extern template class impact_map<mpfr50>;
 extern template class impact_map<mpfr_dynamic>;
+extern template class impact_map<ball>;
 
 }  // namespace chatter

@@ -37,6 +37,10 @@ enum class event {
   // type's underflow level).
   accumulation,  // the ball comes to rest at tau_inf; the next step applies the stick rule
   stuck,         // the pure map cannot pass tau_inf: (tau_inf, 0) is its limit for good
+  // Enclosures only (ball.hpp): a decision of the step is not settled by the balls (their
+  // radius is too large for it, or the flight grazes); the state is returned unchanged and
+  // step_result::reason says which decision.
+  undecided,
 };
 
 constexpr std::string_view to_string(event e) {
@@ -48,6 +52,7 @@ constexpr std::string_view to_string(event e) {
     case event::escape: return "escape";
     case event::accumulation: return "accumulation";
     case event::stuck: return "stuck";
+    case event::undecided: return "undecided";
   }
   return "?";
 }
@@ -61,6 +66,7 @@ struct step_result {
   int evaluations;           // flight evaluations spent (one sincos each)
   std::int64_t tail_impacts = 0;  // accumulation events: impacts of the summed tail before
                                   // w would fall below the type's underflow level
+  const char* reason = nullptr;   // undecided events: the decision that was not settled
 };
 
 // Everything P and P^-1 precompute from (kappa, r).
@@ -74,8 +80,8 @@ class impact_map {
   const phase_geometry<Real>& phases() const { return phases_; }
   const tolerance<Real>& tol() const { return tol_; }
 
-  step_result<Real> forward(const impact_state<Real>& x) const;
-  step_result<Real> backward(const impact_state<Real>& x) const;
+  step_result<Real> forward(const impact_state<Real>& x) const { return decided_step(x, direction::forward); }
+  step_result<Real> backward(const impact_state<Real>& x) const { return decided_step(x, direction::backward); }
 
   step_result<Real> step(const impact_state<Real>& x, direction d) const {
     return d == direction::forward ? forward(x) : backward(x);
@@ -92,6 +98,23 @@ class impact_map {
     using std::abs;
     return abs(tau) < resolvable_ && v + constants_.kappa_over_pi + constants_.sqrt_kappa_over_pi < resolvable_;
   }
+
+  // On enclosures a decision that the balls do not settle ends the step as event::undecided.
+  step_result<Real> decided_step(const impact_state<Real>& x, direction d) const {
+    if constexpr (is_enclosure_v<Real>) {
+      try {
+        return d == direction::forward ? forward_step(x) : backward_step(x);
+      } catch (const undecided& e) {
+        step_result<Real> out{x, event::undecided, Real(0), 0};
+        out.reason = e.reason();
+        return out;
+      }
+    } else {
+      return d == direction::forward ? forward_step(x) : backward_step(x);
+    }
+  }
+  step_result<Real> forward_step(const impact_state<Real>& x) const;
+  step_result<Real> backward_step(const impact_state<Real>& x) const;
 
   // A flight that starts at reduced phase phi (or at the snapped boundary `set`)
   // and runs in the direction `d`; returns the landing.
@@ -122,7 +145,7 @@ landing<Real> impact_map<Real>::fly(const Real& phi, phase_set set, const Real& 
 }
 
 template <real_number Real>
-step_result<Real> impact_map<Real>::forward(const impact_state<Real>& x) const {
+step_result<Real> impact_map<Real>::forward_step(const impact_state<Real>& x) const {
   using std::floor;
   detail::check_state(x);
   if (!resolves(x.tau, x.w)) return {x, event::escape, Real(0), 0};
@@ -145,7 +168,7 @@ step_result<Real> impact_map<Real>::forward(const impact_state<Real>& x) const {
 }
 
 template <real_number Real>
-step_result<Real> impact_map<Real>::backward(const impact_state<Real>& x) const {
+step_result<Real> impact_map<Real>::backward_step(const impact_state<Real>& x) const {
   using std::floor;
   detail::check_state(x);
   const Real phi = x.tau - floor(x.tau);

@@ -33,7 +33,8 @@ template <real_number Real>
 struct orbit_end {
   impact_state<Real> state;  // the last state reached
   std::int64_t steps;        // steps taken (fewer than asked if the orbit came to rest)
-  event last;                // event of the last step (rest or escape if it ended early)
+  event last;                // event of the last step (rest, escape or undecided if it ended early)
+  const char* reason = nullptr;  // undecided: the decision that was not settled
 };
 
 namespace detail {
@@ -58,7 +59,9 @@ orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::
   for (std::int64_t n = 1; n <= steps; ++n) {
     step_result<Real> r = map(x);
     last = r.what;
-    if (r.what == event::rest || r.what == event::escape) return {absolute(x), n - 1, last};
+    if (r.what == event::rest || r.what == event::escape || r.what == event::undecided) {
+      return {absolute(x), n - 1, last, r.reason};
+    }
     x = r.state;
     if constexpr (Reduce) {
       const Real whole = floor(x.tau);
@@ -83,8 +86,8 @@ orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::
 
 // Iterates `steps` times, calling observer(n, result) after step n = 1, 2, ...
 // An observer returning bool can end the orbit early by returning false.
-// Rest and escape events return the state unchanged (a rest is a fixed point of
-// the map, an escape has no resolvable image), so the orbit ends there; a stuck
+// Rest, escape and undecided events return the state unchanged (a rest is a fixed point of
+// the map, an escape has no resolvable image, an undecided step none proven), so the orbit ends there; a stuck
 // event (accumulation.hpp) ends it at the limit it reports.
 template <real_number Real, class Map, class Observer>
   requires discrete_map<Map, Real>

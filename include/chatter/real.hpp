@@ -19,6 +19,16 @@ struct runtime_precision {
   static constexpr bool value = false;
 };
 
+// Types whose values are rigorous enclosures (ball.hpp): their decisions may be undecided, and
+// the algorithms replace the floating-point types' tolerances (snapping a phase to a
+// boundary, calling a tiny gap zero) by proofs.
+template <class T>
+struct is_enclosure {
+  static constexpr bool value = false;
+};
+template <class T>
+inline constexpr bool is_enclosure_v = is_enclosure<T>::value;
+
 template <class T>
 concept real_number = (std::numeric_limits<T>::is_specialized || runtime_precision<T>::value) &&
                       !std::numeric_limits<T>::is_integer &&
@@ -72,6 +82,39 @@ bool is_finite(const Real& x) {
   return isfinite(x);
 }
 
+// The three answers of a decision. Every comparison the algorithms make is one: for the
+// floating-point types the plain comparison, always decided; a ball (ball.hpp) answers
+// undecided where its enclosures overlap.
+enum class decision { no, yes, undecided };
+
+template <real_number Real>
+decision decide_less(const Real& a, const Real& b) {
+  return a < b ? decision::yes : decision::no;
+}
+
+template <real_number Real>
+decision decide_equal(const Real& a, const Real& b) {
+  return a == b ? decision::yes : decision::no;
+}
+
+template <real_number Real>
+bool certainly_less(const Real& a, const Real& b) {
+  return decide_less(a, b) == decision::yes;
+}
+
+template <real_number Real>
+bool certainly_greater(const Real& a, const Real& b) {
+  return decide_less(b, a) == decision::yes;
+}
+
+// A point near x for heuristics (starting guesses, the iterates of a solver, the choice
+// between two valid formulas), whose comparisons are always decided: x itself for the
+// floating-point types, the midpoint of a ball. Never the basis of a decision.
+template <real_number Real>
+Real point_estimate(const Real& x) {
+  return x;
+}
+
 // sin and cos of one argument. GCC fuses the pair into one sincos call for the
 // built-in types; the multiprecision types evaluate both.
 template <real_number Real>
@@ -80,6 +123,12 @@ void sin_cos(const Real& x, Real& s, Real& c) {
   using std::sin;
   s = sin(x);
   c = cos(x);
+}
+
+// sin and cos of pi x (a ball computes it without enclosing pi first).
+template <real_number Real>
+void sin_cos_pi(const Real& x, Real& s, Real& c) {
+  sin_cos(pi<Real>() * x, s, c);
 }
 
 }  // namespace chatter

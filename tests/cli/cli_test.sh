@@ -245,6 +245,18 @@ rn=$("$chatter" return-number --r 0.8 --kappa 1.4 --precision quad,mpfr:60 2>"$t
 grep -q "converged in quad,mpfr:60: 1 (100.0%)" "$tmp/err" && pass || fail "return-number summary: $(cat "$tmp/err")"
 rn=$("$chatter" return-number --r 0.8 --kappa 1.4 2>/dev/null | tail -1)
 [ "$(echo "$rn" | cut -d, -f2,3,4,8)" = "43,returned,0,stopped" ] && pass || fail "return-number double,quad at 1.4: $rn"
+# ---- return-number --precision auto: proven on balls ----
+expect_error "return-number auto max-digits low" "" return-number --r 0.8 --kappa 1.4 --precision auto --max-digits 10
+expect_error "return-number auto max-digits huge" "" return-number --r 0.8 --kappa 1.4 --precision auto --max-digits 1000000
+expect_error "return-number max-digits without auto" "" return-number --r 0.8 --kappa 1.4 --max-digits 100
+expect_error "return-number auto kappa 1" "" return-number --r 0.8 --kappa 1 --precision auto
+expect_error "return-number auto r nan" "" return-number --r nan --kappa 1.4 --precision auto
+expect_error "return-number auto r just below 1 is fine, r 1 is not" "" return-number --r 1.0 --kappa 1.4 --precision auto
+rn=$("$chatter" return-number --r 0.8 --kappa 1.4 --precision auto 2>"$tmp/err" | tail -1)
+[ "$(echo "$rn" | cut -d, -f1-4,8)" = "1.4,43,returned,1,15" ] && pass || fail "return-number auto at 1.4: $rn"
+grep -q "1 proven (100.0%)" "$tmp/err" && pass || fail "return-number auto summary: $(cat "$tmp/err")"
+rn=$("$chatter" return-number --r 0.8 --kappa 1.4 --precision auto --max-digits 20 2>/dev/null | tail -1)
+[ "$(echo "$rn" | cut -d, -f2-5)" = ",undecided,0,20" ] && pass || fail "return-number auto too few digits: $rn"
 # Below kappa_hat the detachment trajectory chatters at once: R = 0, period 1.
 rn=$("$chatter" return-number --r 0.8 --kappa 1.1:1.2:3 2>/dev/null)
 [ "$(echo "$rn" | head -1)" = "kappa,R,status,converged,tau_inf,period,R_high,status_high,agreed" ] && pass || fail "return-number header"

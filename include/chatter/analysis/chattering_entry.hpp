@@ -23,6 +23,14 @@
 
 namespace chatter {
 
+// A state resting on the table at phase 1/2 (c = 1 > 0, sticking) before the detachment instant
+// tau_D of its period: the stick rule lifts it off at tau_D exactly, so its image is P(tau_D, 0)
+// without a computed phase being snapped to tau_D (which an enclosure never is).
+template <real_number Real>
+impact_state<Real> resting_before_detachment() {
+  return {Real(1) / 2, Real(0)};
+}
+
 // The smallest detachment instant tau_D + k > tau; within the phase snap of one counts as at it.
 template <real_number Real>
 Real next_detachment(const phase_geometry<Real>& g, const Real& tau) {
@@ -68,6 +76,7 @@ struct chattering_entry_result {
   std::int64_t impacts = 0;  // explicit impacts computed
   impact_state<Real> last_state{};  // the last state reached (x itself before any impact)
   event last = event::flight;       // the event of the last step taken
+  const char* reason = nullptr;     // an undecided step (enclosures): the decision not settled
 };
 
 // Impacts allowed past max_index before giving up: one chattering episode takes about
@@ -111,7 +120,8 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
     }
     return static_cast<bool>(on_impact(n, s.state));
   });
-  if (end.last == event::escape) out.last = event::escape;
+  if (end.last == event::escape || end.last == event::undecided) out.last = end.last;
+  out.reason = end.reason;
   return out;
 }
 

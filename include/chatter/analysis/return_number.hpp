@@ -61,6 +61,7 @@ struct detachment_return {
   Real tau_inf{};            // returned: the first accumulation point (the orbit starts at tau_D in [0, 1))
   std::int64_t period = 0;   // returned: excitation periods of the periodic motion with repeated chattering
   std::int64_t impacts = 0;  // explicit impacts computed
+  const char* reason = nullptr;  // undecided on enclosures: the decision not settled
 };
 
 // The detachment trajectory up to its return; on_impact(j, x_j) -> bool sees every explicit
@@ -74,7 +75,12 @@ detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std
   if (max_return < 0) throw error("return number: R_max must be >= 0");
   const phase_geometry<Real>& g = map.phases();
   detachment_return<Real> out;
-  const impact_state<Real> first = map.forward({g.tau_d, Real(0)}).state;
+  const step_result<Real> lift_off = map.forward(resting_before_detachment<Real>());
+  if (lift_off.what == event::undecided) {
+    out.reason = lift_off.reason;
+    return out;
+  }
+  const impact_state<Real> first = lift_off.state;
   out.impacts = 1;
   if (!static_cast<bool>(on_impact(1, first))) return out;
   const chattering_entry_result<Real> e =
@@ -82,6 +88,7 @@ detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std
         return static_cast<bool>(on_impact(n + 1, x));
       });
   out.impacts += e.impacts;
+  out.reason = e.reason;
   if (e.status == entry_status::entered) {
     out.status = return_status::returned;
     out.R = e.index;

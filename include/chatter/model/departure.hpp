@@ -49,7 +49,7 @@ departure<Real> depart(const phase_geometry<Real>& g, const Real& phi, phase_set
       break;
     case phase_set::lift_off:
     case phase_set::sticking: {
-      sin_cos(two_pi<Real>() * phi, out.sin_phase, out.cos_phase);
+      sin_cos_pi(Real(2 * phi), out.sin_phase, out.cos_phase);
       pieces.starts_concave = set == phase_set::sticking;
       if (g.lifts_off) {
         // Distance, in the direction of the flight, to the end of the current phase set.

@@ -58,6 +58,11 @@ struct flight_point {
   Real velocity;      // xi'(s)
   Real acceleration;  // xi''(s) = -2 c(tau + s)
   Real jerk;          // xi'''(s) = -4 pi kappa cos 2 pi (tau + s)
+  // Enclosures only: xi'(s) - xi(s) / s, formed without the initial velocity v (which cancels), so
+  // at a root it is the landing velocity with no second dependence on v: ball arithmetic would
+  // count v's radius three times over in xi'(m) + xi''(X) (root - m) (in chattering, a factor 3
+  // per impact).
+  Real root_velocity{};
 };
 
 // Coefficients (-1)^k / (2k+1)!, k = 1, 2, ..., of (sin y - y) / y as a series
@@ -73,7 +78,7 @@ const std::vector<Real>& sin_series_coefficients() {
     Real term(1);
     const Real quarter = Real(1) / 4;  // y^2 < 1/4
     Real size(1);
-    for (int k = 1; size > epsilon<Real>() / 64; ++k) {
+    for (int k = 1; point_estimate(size) > epsilon<Real>() / 64; ++k) {
       term /= -Real((2 * k) * (2 * k + 1));
       c.push_back(term);
       size *= quarter / Real((2 * k) * (2 * k + 1));
@@ -85,11 +90,24 @@ const std::vector<Real>& sin_series_coefficients() {
 // (sin y - y) / y without cancellation: the series below |y| = 1/2, the direct
 // form (with sin y given) above, where at most 5 bits cancel and the result is
 // used only in absolute terms.
+// An enclosure sums the series only as far as its terms matter at this y, and adds a bound on
+// the rest: the series alternates with decreasing terms, so the rest is below the first term left out.
 template <real_number Real>
 Real sin_minus_identity_over_identity(const Real& y, const Real& sin_y) {
   using std::abs;
-  if (abs(y) >= Real(1) / 2) {
+  if (point_estimate(abs(y)) >= Real(1) / 2) {
     return (sin_y - y) / y;
+  }
+  if constexpr (is_enclosure_v<Real>) {
+    const Real y2 = y * y;
+    const Real negligible = point_estimate(y2) * epsilon<Real>() / 64;
+    Real term = -y2 / 6;
+    Real sum = term;
+    for (int k = 2;; ++k) {
+      term *= -y2 / Real((2 * k) * (2 * k + 1));
+      if (point_estimate(abs(term)) <= negligible) return widen(sum, term);
+      sum += term;
+    }
   }
   const std::vector<Real>& c = sin_series_coefficients<Real>();
   const Real y2 = y * y;
@@ -122,18 +140,19 @@ class flight {
 #ifdef CHATTER_COUNT_AT
     CHATTER_COUNT_AT
 #endif
-    sin_cos(k_->pi * s, sp, cp);
+    sin_cos_pi(s, sp, cp);
     const Real y = k_->two_pi * s;
     const Real sin_y = 2 * sp * cp;
     const Real versine = 2 * sp * sp;  // 1 - cos y without cancellation
     using std::abs;
-    if (abs(y) >= Real(1) / 2) return evaluate(s, sin_y, versine);
+    if (point_estimate(abs(y)) >= Real(1) / 2) return evaluate(s, sin_y, versine);
     // Near s = 0 keep xi / s as the primary quantity: sp / s <= pi cannot
     // underflow, and the series carries sin y - y.
     const Real versine_over_s = 2 * sp * (sp / s);
-    const Real rate = v_ - s + k_->kappa_over_two_pi_sq * (cos0_ * k_->two_pi * sin_minus_identity_over_identity(y, sin_y) -
-                                                         sin0_ * versine_over_s);
-    return complete(s, gap0_ + rate * s, rate, sin_y, versine);
+    const Real forcing = k_->kappa_over_two_pi_sq *
+                         (cos0_ * k_->two_pi * sin_minus_identity_over_identity(y, sin_y) - sin0_ * versine_over_s);
+    const Real rate = v_ - s + forcing;
+    return complete(s, gap0_ + rate * s, rate, forcing, sin_y, versine);
   }
 
   // The same at a time s where the phase tau + s is known to have sine sin_end
@@ -142,7 +161,7 @@ class flight {
   // where that costs at most a few ulps.
   flight_point<Real> at_known_phase(const Real& s, const Real& sin_end, const Real& cos_end) const {
     const Real y = k_->two_pi * s;
-    if (y < Real(1)) return at(s);
+    if (point_estimate(y) < Real(1)) return at(s);
 #ifdef CHATTER_COUNT_KNOWN
     CHATTER_COUNT_KNOWN
 #endif
@@ -194,12 +213,14 @@ class flight {
   // direct form of xi loses nothing.
   flight_point<Real> evaluate(const Real& s, const Real& sin_y, const Real& versine) const {
     const Real y = k_->two_pi * s;
-    const Real rise = s * (v_ - s) + k_->kappa_over_two_pi_sq * (cos0_ * (sin_y - y) - sin0_ * versine);
-    return complete(s, gap0_ + rise, rise / s, sin_y, versine);
+    const Real forcing = k_->kappa_over_two_pi_sq * (cos0_ * (sin_y - y) - sin0_ * versine);
+    const Real rise = s * (v_ - s) + forcing;
+    return complete(s, gap0_ + rise, rise / s, is_enclosure_v<Real> ? Real(forcing / s) : Real(0), sin_y, versine);
   }
 
-  flight_point<Real> complete(const Real& s, const Real& gap, const Real& rate, const Real& sin_y,
-                              const Real& versine) const {
+  // forcing_rate: the forcing's part of (xi(s) - xi(0)) / s (used by enclosures only).
+  flight_point<Real> complete(const Real& s, const Real& gap, const Real& rate, const Real& forcing_rate,
+                              const Real& sin_y, const Real& versine) const {
     flight_point<Real> p;
     p.s = s;
     p.gap_rate = rate;
@@ -207,6 +228,9 @@ class flight {
     p.velocity = v_ - 2 * s - k_->kappa_over_pi * (sin0_ * sin_y + cos0_ * versine);
     p.acceleration = -2 * (Real(1) + k_->kappa * (sin0_ * (Real(1) - versine) + cos0_ * sin_y));
     p.jerk = -2 * k_->two_pi * k_->kappa * (cos0_ * (Real(1) - versine) - sin0_ * sin_y);
+    if constexpr (is_enclosure_v<Real>) {
+      p.root_velocity = -s - k_->kappa_over_pi * (sin0_ * sin_y + cos0_ * versine) - forcing_rate - gap0_ / s;
+    }
     return p;
   }
 

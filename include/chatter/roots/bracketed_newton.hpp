@@ -5,6 +5,10 @@
 // above zero, so a root near 1e-300 in [1e-300, 1] costs a few dozen steps at
 // worst, not a thousand). The caller orients the function: value > 0 left of the
 // root, value <= 0 right of it.
+//
+// The solver proposes and never decides: it works on point estimates (real.hpp), so on balls
+// its comparisons are between exact points and its result is an estimate that the caller
+// proves (interval_newton.hpp).
 #include <cmath>
 
 #include "chatter/real.hpp"
@@ -38,17 +42,23 @@ template <real_number Real, class Evaluate>
 root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real x, const tolerance<Real>& tol) {
   using std::abs;
   using std::sqrt;
-  const Real& rel = tol.relative();
-  auto bisect = [](const Real& a, const Real& b) {
-    if (a > Real(0) && b > 4 * a) return Real(sqrt(a) * sqrt(b));
-    return Real((a + b) / 2);
+  auto point = [](const Real& v) { return point_estimate(v); };
+  const Real rel = point(tol.relative());
+  auto bisect = [&](const Real& a, const Real& b) {
+    if (a > Real(0) && b > 4 * a) return point(sqrt(a) * sqrt(b));
+    return point((a + b) / 2);
   };
-  if (!(x > lo && x < hi)) x = bisect(lo, hi);
-  Real previous_step = 2 * (hi - lo);
+  lo = point(lo);
+  hi = point(hi);
+  x = point(x);
+  if (!is_finite(x) || !(x > lo && x < hi)) x = bisect(lo, hi);
+  Real previous_step = point(2 * (hi - lo));
   root_bracket<Real> out{x, lo, hi, x, 0, false};
   const int max_evaluations = 4 * tol.bits() + 64;
   while (out.evaluations < max_evaluations) {
-    const newton_sample<Real> f = evaluate(x);
+    const newton_sample<Real> sample = evaluate(x);
+    const newton_sample<Real> f{point(sample.value), point(sample.derivative), point(sample.second_derivative),
+                                point(sample.third_derivative), sample.stop};
     ++out.evaluations;
     out.last_x = x;
     if (f.stop) {
@@ -64,11 +74,11 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     // Halley's step where it corrects Newton's by at most a factor 2, else Newton's. Near
     // an extremum (f' -> 0) Halley's step tends to 2 f'/f'', towards the extremum, not a
     // root: accepting it there converged onto the top of a flight (found by F^k near A).
-    const Real newton_sq = f.derivative * f.derivative;
-    const Real halley = 2 * newton_sq - f.value * f.second_derivative;
-    const bool use_halley = halley > Real(0) && halley <= 4 * newton_sq;
-    Real next = use_halley ? Real(x - 2 * f.value * f.derivative / halley) : Real(x - f.value / f.derivative);
-    Real step = abs(next - x);
+    const Real newton_sq = point(f.derivative * f.derivative);
+    const Real halley = point(2 * newton_sq - f.value * f.second_derivative);
+    const bool use_halley = is_finite(halley) && halley > Real(0) && halley <= point(4 * newton_sq);
+    Real next = point(use_halley ? Real(x - 2 * f.value * f.derivative / halley) : Real(x - f.value / f.derivative));
+    Real step = point(abs(next - x));
     // Converged when the error left after this step is below the tolerance, which
     // saves the evaluation that would only confirm it. Once the step is small the
     // error laws hold: Newton's e' = (f''/2f') e^2, Halley's
@@ -76,23 +86,23 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     // as the sum of the magnitudes (where the two terms cancel, higher orders
     // take over) and a factor 4 covers the constants drifting over the step.
     bool error_law_met = false;
-    if (f.second_derivative != Real(0) && step <= abs(x) / 1024) {
-      const Real c2 = f.second_derivative / (2 * f.derivative);
+    if (f.second_derivative != Real(0) && step <= point(abs(x) / 1024)) {
+      const Real c2 = point(f.second_derivative / (2 * f.derivative));
       const Real left = use_halley ? Real((c2 * c2 + abs(f.third_derivative / (6 * f.derivative))) * step * step * step)
                                    : Real(abs(c2) * step * step);
-      error_law_met = 4 * left <= rel * abs(next);
+      error_law_met = is_finite(left) && point(4 * left) <= point(rel * abs(next));
     }
-    if (is_finite(next) && (step <= rel * abs(x) || (error_law_met && next >= out.lo && next <= out.hi))) {
+    if (is_finite(next) && (step <= point(rel * abs(x)) || (error_law_met && next >= out.lo && next <= out.hi))) {
       out.root = next;
       break;
     }
-    if (!is_finite(next) || !(next > out.lo && next < out.hi) || !(step <= previous_step / 2)) {
+    if (!is_finite(next) || !(next > out.lo && next < out.hi) || !(step <= point(previous_step / 2))) {
       next = bisect(out.lo, out.hi);
-      step = abs(next - x);
+      step = point(abs(next - x));
     }
     previous_step = step;
     out.root = next;
-    if (out.hi - out.lo <= rel * abs(out.hi) || next == x) break;
+    if (point(out.hi - out.lo) <= point(rel * abs(out.hi)) || next == x) break;
     x = next;
   }
   return out;

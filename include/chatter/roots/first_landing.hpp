@@ -11,6 +11,13 @@
 //    roots of which we want the first). The tangents at the two ends bound the
 //    minimum from below, so most pieces are settled without a search.
 // No sampling grid is involved, so a thin grazing excursion cannot be skipped.
+//
+// On enclosures (ball.hpp) every step of the walk is decided on balls or the flight is
+// undecided (the exception chatter::undecided): the signs at the piece ends, the tangent bounds
+// of convex pieces (which hold on the whole piece by convexity), and the root, found by the
+// same solver on point estimates and then proven by interval Newton inside its piece, where the
+// piece logic makes it the only one. A flight whose minimum cannot be told from zero (grazing
+// or nearly) is undecided.
 // The walk ends before duration_bound(), past which xi < 0 for certain, and
 // jumps over the pieces where a lower bound of xi is positive.
 #include <algorithm>
@@ -21,6 +28,7 @@
 #include "chatter/model/flight.hpp"
 #include "chatter/real.hpp"
 #include "chatter/roots/bracketed_newton.hpp"
+#include "chatter/roots/interval_newton.hpp"
 #include "chatter/roots/tolerance.hpp"
 
 namespace chatter {
@@ -35,23 +43,41 @@ struct landing {
 
 namespace detail {
 
-// Root of xi in (lo, hi] given xi > 0 just after lo and xi(hi) <= 0. On the
-// first piece (a == 0) it solves xi(s)/s = 0, which removes the trivial root.
+// Root of xi in (lo, hi] given xi > 0 just after lo and xi(hi) <= 0, the only one there. On the
+// first piece (from_start) it solves xi(s)/s = 0 on (0, hi], which removes the trivial root; lo
+// then only bounds the search.
 template <real_number Real>
 landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
                             const tolerance<Real>& tol, int evaluations) {
+  auto sample = [&](const flight_point<Real>& p, const Real& x) {
+    if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
+      const Real inverse = Real(1) / x;
+      const Real slope = (p.velocity - p.gap_rate) * inverse;
+      const Real curvature = (p.acceleration - 2 * slope) * inverse;
+      return newton_sample<Real>{p.gap_rate, slope, curvature, (p.jerk - 3 * curvature) * inverse};
+    }
+    return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk};
+  };
   flight_point<Real> last{};
   auto evaluate = [&](const Real& x) {
     last = f.at(x);
-    if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
-      const Real inverse = Real(1) / x;
-      const Real slope = (last.velocity - last.gap_rate) * inverse;
-      const Real curvature = (last.acceleration - 2 * slope) * inverse;
-      return newton_sample<Real>{last.gap_rate, slope, curvature, (last.jerk - 3 * curvature) * inverse};
-    }
-    return newton_sample<Real>{last.gap, last.velocity, last.acceleration, last.jerk};
+    return sample(last, x);
   };
   const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tol);
+  if constexpr (is_enclosure_v<Real>) {
+    // The proof, and xi' at the root by the mean value form h(m) + h'(X) (root - m) of
+    // h = xi' - xi / s (flight_point::root_velocity), h' = xi'' - h / s.
+    const Real m = point_estimate(r.root);
+    const flight_point<Real> at_m = f.at(m);
+    const newton_sample<Real> g = sample(at_m, m);
+    flight_point<Real> on_box{};
+    const Real root = prove_simple_root(m, g.value, g.derivative, from_start ? Real(0) : lo, hi, [&](const Real& box) {
+      on_box = f.at(box);
+      return sample(on_box, box).derivative;
+    });
+    const Real v = at_m.root_velocity + (on_box.acceleration - on_box.root_velocity / on_box.s) * (root - m);
+    return {root, -nonnegative_part(-v), false, evaluations + r.evaluations + 2};  // xi' <= 0 at a first root
+  }
   // The root lies within a converged step of the last evaluation: carrying xi'
   // over that step is as accurate as a new evaluation, and cheaper.
   Real v = f.velocity_after(last, Real(r.root - last.s));
@@ -66,18 +92,19 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
 template <real_number Real>
 Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, const Real& b, const Real& gap_b,
                    const Real& velocity_b) {
-  const Real h = b - a;
+  auto point = [](const Real& v) { return point_estimate(v); };
+  const Real h = point(b - a);
   // p(t) = gap_a + t (h velocity_a) + t^2 c2 + t^3 c3 on t in [0, 1].
-  const Real m0 = h * velocity_a;
-  const Real m1 = h * velocity_b;
-  const Real c2 = 3 * (gap_b - gap_a) - 2 * m0 - m1;
-  const Real c3 = 2 * (gap_a - gap_b) + m0 + m1;
-  Real t = Real(1) - gap_b / m1;
-  const Real p = gap_a + t * (m0 + t * (c2 + t * c3));
-  const Real dp = m0 + t * (2 * c2 + t * 3 * c3);
-  if (dp < Real(0)) t -= p / dp;
-  if (!(t > Real(0) && t < Real(1))) t = Real(1) - gap_b / m1;
-  return a + t * h;
+  const Real m0 = point(h * velocity_a);
+  const Real m1 = point(h * velocity_b);
+  const Real c2 = point(3 * (gap_b - gap_a) - 2 * m0 - m1);
+  const Real c3 = point(2 * (gap_a - gap_b) + m0 + m1);
+  Real t = point(Real(1) - gap_b / m1);
+  const Real p = point(gap_a + t * (m0 + t * (c2 + t * c3)));
+  const Real dp = point(m0 + t * (2 * c2 + t * 3 * c3));
+  if (dp < Real(0)) t = point(t - p / dp);
+  if (!is_finite(t) || !(t > Real(0) && t < Real(1))) t = point(Real(1) - gap_b / m1);
+  return point(a) + t * h;
 }
 
 }  // namespace detail
@@ -124,8 +151,8 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
   auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
     // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
-    const Real lo = min(Real(v0 / (1 + kappa)), Real(b_ / 2));
-    const Real c0 = Real(1) + kappa * f.sin_start();
+    const Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
+    const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
     const Real guess = c0 > Real(0) ? Real(v0 / c0) : fallback_guess;
     return detail::solve_landing(f, lo, b_, true, guess, tol, evaluations);
   };
@@ -137,7 +164,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       // a convex one that starts downwards, it is the only one there. No need to look.
       if (concave) {
         if (a == Real(0) && from_impact) return solve_from_start(b, Real(b / 2));
-        const Real guess = velocity_a < Real(0) ? Real(a - gap_a / velocity_a) : Real((a + b) / 2);
+        const Real guess = point_estimate(velocity_a) < Real(0) ? Real(a - gap_a / velocity_a) : Real((a + b) / 2);
         return detail::solve_landing(f, a, b, false, guess, tol, evaluations);
       }
       if (velocity_a < Real(0)) return detail::solve_landing(f, a, b, false, a, tol, evaluations);
@@ -162,34 +189,48 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
           // Interior minimum. The tangents at a and b meet above zero: no root.
           const Real x_t = (fb.gap - gap_a + velocity_a * a - fb.velocity * b) / (velocity_a - fb.velocity);
           const Real resolution = tolerance<Real>::gap_resolution(f.gap_scale(b));
-          const Real lower_bound = gap_a + velocity_a * (x_t - a);
-          if (!(lower_bound > resolution)) {
+          const Real tangent_floor = gap_a + velocity_a * (x_t - a);
+          if (!certainly_greater(tangent_floor, resolution)) {
             Real min_lo = a;
             Real min_hi = b;
             bool crosses = false;
             flight_point<Real> at_min{};
+            // The tangent at x bounds xi from below on the whole piece (convexity); on floating
+            // point it is taken at the far end of the minimum's bracket, on balls (whose bracket
+            // is heuristic) at both ends of the piece.
+            auto clears = [&](const Real& x) {
+              if constexpr (is_enclosure_v<Real>) {
+                return certainly_greater(Real(at_min.gap + at_min.velocity * (a - x)), Real(0)) &&
+                       certainly_greater(Real(at_min.gap + at_min.velocity * (b - x)), Real(0));
+              } else {
+                const Real end = at_min.velocity < Real(0) ? min_hi : min_lo;
+                return at_min.gap + at_min.velocity * (end - x) > resolution;
+              }
+            };
             auto evaluate = [&](const Real& x) {
               at_min = f.at(x);
-              if (at_min.velocity < Real(0)) {
+              if (point_estimate(at_min.velocity) < Real(0)) {
                 min_lo = x;
               } else {
                 min_hi = x;
               }
-              const Real end = at_min.velocity < Real(0) ? min_hi : min_lo;
-              crosses = at_min.gap < -resolution;
-              const bool clear = at_min.gap + at_min.velocity * (end - x) > resolution;
+              crosses = certainly_less(at_min.gap, Real(-resolution));
+              const bool clear = clears(x);
               // Orientation for the solver: -xi' is positive left of the minimum.
               return newton_sample<Real>{-at_min.velocity, -at_min.acceleration, Real(0), Real(0), crosses || clear};
             };
-            const Real guess = a - velocity_a * (b - a) / (fb.velocity - velocity_a);
+            const Real guess = point_estimate(Real(a - velocity_a * (b - a) / (fb.velocity - velocity_a)));
             const root_bracket<Real> minimum = bracketed_newton(evaluate, a, b, guess, tol);
             evaluations += minimum.evaluations;
             if (crosses) {
               // Near the minimum xi is a parabola: start Newton at its left root, not at
               // a, from where Newton creeps linearly towards a near-double root.
               using std::sqrt;
-              const Real guess_root = at_min.s - sqrt(-2 * at_min.gap / at_min.acceleration);
+              const Real guess_root = point_estimate(Real(at_min.s - sqrt(-2 * at_min.gap / at_min.acceleration)));
               return detail::solve_landing(f, a, at_min.s, false, guess_root, tol, evaluations);
+            }
+            if constexpr (is_enclosure_v<Real>) {
+              if (!minimum.stopped) throw undecided("a grazing flight: the gap's minimum is not separated from zero");
             }
             if (!minimum.stopped && !(at_min.gap > resolution)) {
               // The minimum touches zero within what this precision resolves.
@@ -208,7 +249,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     if (a >= far_lo && far_hi - a > Real(4)) {
       // Jump to the last piece end below far_hi: nothing in between can be a root.
       using std::floor;
-      const Real room = far_hi - pieces.first_end;
+      const Real room = point_estimate(Real(far_hi - pieces.first_end));
       Real m_even = floor(room);
       Real m_odd = floor(room - second_length);
       if (!(piece_end(m_even, false) < far_hi)) m_even -= 1;

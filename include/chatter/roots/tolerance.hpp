@@ -21,14 +21,20 @@ class tolerance {
 
   // Phases within this of a detachment or attachment phase count as that phase:
   // a few ulps of the absolute phase, at least a few ulps of one period.
+  // Enclosures snap nothing: a ball that overlaps a boundary phase is undecided.
   static Real phase_snap(const Real& tau) {
     using std::abs;
+    if constexpr (is_enclosure_v<Real>) return Real(0);
     return 4 * epsilon<Real>() * std::max(Real(1), Real(abs(tau)));
   }
 
   // Gap values within this of zero cannot be told apart from zero at this
   // precision: the rounding error of xi is relative to the size of its terms.
-  static Real gap_resolution(const Real& gap_scale) { return 16 * epsilon<Real>() * gap_scale; }
+  // Enclosures decide the sign of a gap exactly or not at all.
+  static Real gap_resolution(const Real& gap_scale) {
+    if constexpr (is_enclosure_v<Real>) return Real(0);
+    return 16 * epsilon<Real>() * gap_scale;
+  }
 
  private:
   static Real relative_for(int bits) {

@@ -181,6 +181,7 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
         ++counts.contact_phases;
         break;
       case event::escape:
+      case event::undecided:  // enclosures only; the motion in time runs on floating point
         break;
     }
     const impact_state<Real> from{start, x.w};
@@ -189,7 +190,7 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
     periods += whole;
     s.state.tau = end;
     observer(from, s);
-    if (s.what == event::rest || s.what == event::escape || s.what == event::stuck) break;
+    if (s.what == event::rest || s.what == event::escape || s.what == event::undecided || s.what == event::stuck) break;
   }
   return counts;
 }
