@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_impact_map bench_impact_map.cpp)
 target_link_libraries(bench_impact_map PRIVATE chatter::chatter benchmark::benchmark chatter_warnings)
+add_executable(bench_ball_map bench_ball_map.cpp)
+target_link_libraries(bench_ball_map PRIVATE chatter::chatter benchmark::benchmark chatter_warnings)

@@ -127,6 +127,11 @@ ball two_pi<ball>();
 template <>
 ball epsilon<ball>();
 
+// (sin y - y) / y for |y| < 1/2 without cancellation: the series, summed as far as its terms
+// matter at this y plus a bound on the rest (it alternates with decreasing terms), where that
+// takes few terms; else sin y at the extra precision that the cancellation costs.
+ball sin_minus_identity_ratio(const ball& y);
+
 // Bounds and shape of a ball.
 ball lower_bound(const ball& x);  // exact points
 ball upper_bound(const ball& x);

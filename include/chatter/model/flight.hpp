@@ -99,15 +99,7 @@ Real sin_minus_identity_over_identity(const Real& y, const Real& sin_y) {
     return (sin_y - y) / y;
   }
   if constexpr (is_enclosure_v<Real>) {
-    const Real y2 = y * y;
-    const Real negligible = point_estimate(y2) * epsilon<Real>() / 64;
-    Real term = -y2 / 6;
-    Real sum = term;
-    for (int k = 2;; ++k) {
-      term *= -y2 / Real((2 * k) * (2 * k + 1));
-      if (point_estimate(abs(term)) <= negligible) return widen(sum, term);
-      sum += term;
-    }
+    return sin_minus_identity_ratio(y);  // ball.hpp
   }
   const std::vector<Real>& c = sin_series_coefficients<Real>();
   const Real y2 = y * y;

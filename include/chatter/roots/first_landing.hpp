@@ -63,7 +63,9 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
     last = f.at(x);
     return sample(last, x);
   };
-  const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tol);
+  // On enclosures the estimate needs only half the bits: the interval Newton step from it squares its error.
+  const root_bracket<Real> r =
+      bracketed_newton(evaluate, lo, hi, guess, is_enclosure_v<Real> ? tolerance<Real>(tol.bits() / 2 + 8) : tol);
   if constexpr (is_enclosure_v<Real>) {
     // The proof, and xi' at the root by the mean value form h(m) + h'(X) (root - m) of
     // h = xi' - xi / s (flight_point::root_velocity), h' = xi'' - h / s.
