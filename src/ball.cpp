@@ -129,36 +129,26 @@ bool operator<=(const ball& a, const ball& b) { return !decided(decide_less(b, a
 bool operator>=(const ball& a, const ball& b) { return !decided(decide_less(a, b), "a comparison of overlapping balls"); }
 bool operator==(const ball& a, const ball& b) { return decided(decide_equal(a, b), "an equality of overlapping balls"); }
 
-ball sin(const ball& x) {
+namespace {
+
+// f(out, x, prec) of Arb's elementary functions as a value.
+template <class ArbFunction>
+ball unary(ArbFunction f, const ball& x) {
   ball out;
-  arb_sin(out.get(), x.get(), prec());
+  f(out.get(), x.get(), prec());
   return out;
 }
-ball cos(const ball& x) {
-  ball out;
-  arb_cos(out.get(), x.get(), prec());
-  return out;
-}
-ball asin(const ball& x) {
-  ball out;
-  arb_asin(out.get(), x.get(), prec());
-  return out;
-}
-ball sqrt(const ball& x) {
-  ball out;
-  arb_sqrt(out.get(), x.get(), prec());
-  return out;
-}
+
+}  // namespace
+
+ball sin(const ball& x) { return unary(arb_sin, x); }
+ball cos(const ball& x) { return unary(arb_cos, x); }
+ball asin(const ball& x) { return unary(arb_asin, x); }
+ball sqrt(const ball& x) { return unary(arb_sqrt, x); }
 ball cbrt(const ball& x) {
-  ball out;
-  arb_root_ui(out.get(), x.get(), 3, prec());
-  return out;
+  return unary([](arb_ptr z, arb_srcptr y, slong p) { arb_root_ui(z, y, 3, p); }, x);
 }
-ball log(const ball& x) {
-  ball out;
-  arb_log(out.get(), x.get(), prec());
-  return out;
-}
+ball log(const ball& x) { return unary(arb_log, x); }
 ball abs(const ball& x) {
   ball out;
   arb_abs(out.get(), x.get());
