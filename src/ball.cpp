@@ -249,25 +249,23 @@ ball sin_minus_identity_ratio(const ball& y) {
   }
 }
 
-ball lower_bound(const ball& x) {
+namespace {
+
+// An end of x as an exact ball.
+ball end_point(const ball& x, void (*end)(arf_t, const arb_t, slong)) {
   ball out;
   arf_t a;
   arf_init(a);
-  arb_get_lbound_arf(a, x.get(), prec());
+  end(a, x.get(), prec());
   arb_set_arf(out.get(), a);
   arf_clear(a);
   return out;
 }
 
-ball upper_bound(const ball& x) {
-  ball out;
-  arf_t a;
-  arf_init(a);
-  arb_get_ubound_arf(a, x.get(), prec());
-  arb_set_arf(out.get(), a);
-  arf_clear(a);
-  return out;
-}
+}  // namespace
+
+ball lower_bound(const ball& x) { return end_point(x, arb_get_lbound_arf); }
+ball upper_bound(const ball& x) { return end_point(x, arb_get_ubound_arf); }
 
 ball radius(const ball& x) {
   ball out;

@@ -63,6 +63,32 @@ void setup_return_number(CLI::App& app, return_number_options& o) {
 
 namespace {
 
+// Fig. 12's drawing: log10(1 + R) against kappa, trusted values (converged or proven) apart from
+// doubtful ones, no-returns along the top and undecided values along the bottom.
+struct return_number_points {
+  std::vector<double> trusted_k, trusted_y, doubtful_k, doubtful_y, none_k, none_y, undecided_k, undecided_y;
+
+  void returned(double kappa, std::int64_t R, bool trusted) {
+    (trusted ? trusted_k : doubtful_k).push_back(kappa);
+    (trusted ? trusted_y : doubtful_y).push_back(std::log10(1.0 + static_cast<double>(R)));
+  }
+  void no_return(double kappa) { none_k.push_back(kappa); }
+  void undecided(double kappa) { undecided_k.push_back(kappa); }
+
+  void draw(output_file& file, const std::string& title, double lo, double hi, std::int64_t max_impacts,
+            const char* trusted_label, const char* doubtful_label, const char* none_label) {
+    const double top = std::log10(1.0 + static_cast<double>(max_impacts));
+    none_y.assign(none_k.size(), top + 0.25);
+    undecided_y.assign(undecided_k.size(), -0.1);
+    plot::figure f(title, {lo, hi > lo ? hi : lo + 0.01, "κ"}, {-0.3, top + 0.5, "log10(1 + R)"});
+    f.points(doubtful_k, doubtful_y, {0.95, 0.55, 0.15}, 1.6, doubtful_label);
+    f.points(trusted_k, trusted_y, {0.1, 0.25, 0.8}, 2.2, trusted_label);
+    f.points(none_k, none_y, {0.8, 0.1, 0.1}, 1.6, none_label);
+    if (!undecided_k.empty()) f.points(undecided_k, undecided_y, {0.95, 0.55, 0.15}, 1.8, "undecided");
+    save_figure(f, file);
+  }
+};
+
 template <real_number Low, real_number High>
 void run_pair(const return_number_options& o, unsigned high_digits, std::ostream& out) {
   const Low r = parse_r<Low>(o.r);
@@ -99,31 +125,24 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
     returned += ret;
   }
   if (figure_file) {
-    std::vector<double> xc, yc, xu, yu, xn, yn;
-    const double top = std::log10(1.0 + static_cast<double>(o.max_impacts));
+    return_number_points points;
     for (const return_number_result<Low>& x : results) {
       const double k = static_cast<double>(x.kappa);
       if (x.low.status == return_status::returned) {
-        const double y = std::log10(1.0 + static_cast<double>(x.low.R));
-        (x.converged ? xc : xu).push_back(k);
-        (x.converged ? yc : yu).push_back(y);
+        points.returned(k, x.low.R, x.converged);
       } else {
-        xn.push_back(k);
-        yn.push_back(top + 0.25);
+        points.no_return(k);
       }
     }
-    const double lo = static_cast<double>(grid.first), hi = static_cast<double>(grid.last);
     const auto [low_name, high_name] = [&] {
       const auto comma = o.precision.find(',');
       return std::pair{o.precision.substr(0, comma), o.precision.substr(comma + 1)};
     }();
-    plot::figure f(fmt::format("return number R, r = {}, R_max = {}: {} of {} converged ({} against {})", o.r,
-                               o.max_impacts, converged, results.size(), low_name, high_name),
-                   {lo, hi > lo ? hi : lo + 0.01, "κ"}, {-0.2, top + 0.5, "log10(1 + R)"});
-    f.points(xu, yu, {0.95, 0.55, 0.15}, 1.6, "not converged");
-    f.points(xc, yc, {0.1, 0.25, 0.8}, 2.2, "converged");
-    f.points(xn, yn, {0.8, 0.1, 0.1}, 1.6, "no return");
-    save_figure(f, *figure_file);
+    points.draw(*figure_file,
+                fmt::format("return number R, r = {}, R_max = {}: {} of {} converged ({} against {})", o.r,
+                            o.max_impacts, converged, results.size(), low_name, high_name),
+                static_cast<double>(grid.first), static_cast<double>(grid.last), o.max_impacts, "converged",
+                "not converged", "no return");
   }
   std::ostream& sink = file ? file->stream() : out;
   sink.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -180,8 +199,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
   fmt::format_to(std::back_inserter(text), "kappa,R,status,proven,digits,tau_inf,tau_inf_radius,period,impacts,reason\n");
   std::int64_t proven = 0, returned = 0, no_return = 0;
   int most_digits = 0;
-  std::vector<double> xr, yr, xn, yn, xu, yu;
-  const double top = std::log10(1.0 + static_cast<double>(o.max_impacts));
+  return_number_points points;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const proven_return& x = results[i];
     const bool ret = x.proven && x.status == return_status::returned;
@@ -200,25 +218,19 @@ void run_proven(const return_number_options& o, std::ostream& out) {
     most_digits = std::max(most_digits, x.digits);
     const double kd = kappa[i].estimate();
     if (ret) {
-      xr.push_back(kd);
-      yr.push_back(std::log10(1.0 + static_cast<double>(x.R)));
+      points.returned(kd, x.R, true);
     } else if (x.proven) {
-      xn.push_back(kd);
-      yn.push_back(top + 0.25);
+      points.no_return(kd);
     } else {
-      xu.push_back(kd);
-      yu.push_back(-0.1);
+      points.undecided(kd);
     }
   }
   if (figure_file) {
-    const double lo = kappa.front().estimate(), hi = kappa.back().estimate();
-    plot::figure f(fmt::format("proven return number R, r = {}, R_max = {}: {} of {} proven", o.r, o.max_impacts, proven,
-                               results.size()),
-                   {lo, hi > lo ? hi : lo + 0.01, "κ"}, {-0.3, top + 0.5, "log10(1 + R)"});
-    f.points(xr, yr, {0.1, 0.25, 0.8}, 2.2, "proven R");
-    f.points(xn, yn, {0.8, 0.1, 0.1}, 1.8, "proven no return (R > R_max)");
-    f.points(xu, yu, {0.95, 0.55, 0.15}, 1.8, "undecided");
-    save_figure(f, *figure_file);
+    points.draw(*figure_file,
+                fmt::format("proven return number R, r = {}, R_max = {}: {} of {} proven", o.r, o.max_impacts, proven,
+                            results.size()),
+                kappa.front().estimate(), kappa.back().estimate(), o.max_impacts, "proven R", "",
+                "proven no return (R > R_max)");
   }
   std::ostream& sink = file ? file->stream() : out;
   sink.write(text.data(), static_cast<std::streamsize>(text.size()));

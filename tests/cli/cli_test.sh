@@ -220,7 +220,7 @@ expect_error "icr bad state" "0,-1\n" icr --kappa 1.4 --r 0.8 --test
 printf 'tau,w\n0.1,0.05\n0.1,0.5\n0.3,0.05\n' | "$chatter" icr --kappa 1.4 --r 0.8 --test 2>/dev/null >"$tmp/icr-test.csv"
 [ "$(cut -d, -f3,4 "$tmp/icr-test.csv" | tr '\n' ' ')" = "border,dynamic 1,1 0,0 1,1 " ] && pass || fail "icr test: $(cat "$tmp/icr-test.csv")"
 "$chatter" icr --kappa 1.4 --r 0.8 --preimages 1 --grid 40x20 --plot "$tmp/icr.png" 2>/dev/null >"$tmp/icr-grid.csv" && [ "$(wc -l <"$tmp/icr-grid.csv")" -eq 801 ] && [ "$(wc -c <"$tmp/icr.png")" -gt 10000 ] && pass || fail "icr grid"
-# ---- return-number and threshold (issue 5, points 4 and 6) ----
+# ---- return-number and threshold ----
 expect_error "return-number kappa 1" "" return-number --r 0.8 --kappa 1
 expect_error "return-number grid from 1" "" return-number --r 0.8 --kappa 1:1.5:3
 expect_error "return-number bad grid" "" return-number --r 0.8 --kappa 1.3:1.2:3
