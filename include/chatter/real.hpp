@@ -39,6 +39,39 @@ concept real_number = (std::numeric_limits<T>::is_specialized || runtime_precisi
                         { a < b } -> std::convertible_to<bool>;
                       };
 
+// Sets the thread's precision for a run-time-precision type (no-op for the others)
+// and restores the previous one at the end of the scope.
+template <class Real>
+class precision_scope {
+ public:
+  // Types that keep their precision in bits (ball.hpp) restore those exactly.
+  static constexpr bool in_bits = requires { runtime_precision<Real>::set_bits(0); };
+  explicit precision_scope(unsigned digits10) {
+    if constexpr (runtime_precision<Real>::value) {
+      if constexpr (in_bits) {
+        previous_ = static_cast<unsigned>(runtime_precision<Real>::bits());
+      } else {
+        previous_ = runtime_precision<Real>::digits10();
+      }
+      if (digits10 > 0) runtime_precision<Real>::set_digits10(digits10);
+    }
+  }
+  ~precision_scope() {
+    if constexpr (runtime_precision<Real>::value) {
+      if constexpr (in_bits) {
+        runtime_precision<Real>::set_bits(static_cast<int>(previous_));
+      } else {
+        runtime_precision<Real>::set_digits10(previous_);
+      }
+    }
+  }
+  precision_scope(const precision_scope&) = delete;
+  precision_scope& operator=(const precision_scope&) = delete;
+
+ private:
+  unsigned previous_ = 0;
+};
+
 template <real_number Real>
 Real pi() {
   return boost::math::constants::pi<Real>();
@@ -113,6 +146,18 @@ bool certainly_greater(const Real& a, const Real& b) {
 template <real_number Real>
 Real point_estimate(const Real& x) {
   return x;
+}
+
+// Whether a point estimate can be compared: a ball's comparisons with a non-finite one are
+// undecided, while IEEE comparisons with NaN are simply false (which the solvers rely on).
+template <real_number Real>
+bool comparable_estimate(const Real& x) {
+  if constexpr (is_enclosure_v<Real>) {
+    return is_finite(x);
+  } else {
+    (void)x;
+    return true;
+  }
 }
 
 // sin and cos of one argument. GCC fuses the pair into one sincos call for the

@@ -38,39 +38,6 @@ struct runtime_precision<mpfr_dynamic> {
   }
 };
 
-// Sets the thread's precision for a run-time-precision type (no-op for the others)
-// and restores the previous one at the end of the scope.
-template <class Real>
-class precision_scope {
- public:
-  // Types that keep their precision in bits (ball.hpp) restore those exactly.
-  static constexpr bool in_bits = requires { runtime_precision<Real>::set_bits(0); };
-  explicit precision_scope(unsigned digits10) {
-    if constexpr (runtime_precision<Real>::value) {
-      if constexpr (in_bits) {
-        previous_ = static_cast<unsigned>(runtime_precision<Real>::bits());
-      } else {
-        previous_ = runtime_precision<Real>::digits10();
-      }
-      if (digits10 > 0) runtime_precision<Real>::set_digits10(digits10);
-    }
-  }
-  ~precision_scope() {
-    if constexpr (runtime_precision<Real>::value) {
-      if constexpr (in_bits) {
-        runtime_precision<Real>::set_bits(static_cast<int>(previous_));
-      } else {
-        runtime_precision<Real>::set_digits10(previous_);
-      }
-    }
-  }
-  precision_scope(const precision_scope&) = delete;
-  precision_scope& operator=(const precision_scope&) = delete;
-
- private:
-  unsigned previous_ = 0;
-};
-
 // x in another real type, exactly when the target has the bits. Conversions between quad
 // and MPFR go through three doubles (53 bits each cover quad's 113) instead of Boost 1.74's
 // generic float128 <-> MPFR conversion, which is not thread-safe (a shared static).

@@ -51,7 +51,7 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
   lo = point(lo);
   hi = point(hi);
   x = point(x);
-  if (!is_finite(x) || !(x > lo && x < hi)) x = bisect(lo, hi);
+  if (!comparable_estimate(x) || !(x > lo && x < hi)) x = bisect(lo, hi);
   Real previous_step = point(2 * (hi - lo));
   root_bracket<Real> out{x, lo, hi, x, 0, false};
   const int max_evaluations = 4 * tol.bits() + 64;
@@ -76,7 +76,7 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     // root: accepting it there converged onto the top of a flight (found by F^k near A).
     const Real newton_sq = point(f.derivative * f.derivative);
     const Real halley = point(2 * newton_sq - f.value * f.second_derivative);
-    const bool use_halley = is_finite(halley) && halley > Real(0) && halley <= point(4 * newton_sq);
+    const bool use_halley = comparable_estimate(halley) && halley > Real(0) && halley <= point(4 * newton_sq);
     Real next = point(use_halley ? Real(x - 2 * f.value * f.derivative / halley) : Real(x - f.value / f.derivative));
     Real step = point(abs(next - x));
     // Converged when the error left after this step is below the tolerance, which
@@ -90,7 +90,7 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
       const Real c2 = point(f.second_derivative / (2 * f.derivative));
       const Real left = use_halley ? Real((c2 * c2 + abs(f.third_derivative / (6 * f.derivative))) * step * step * step)
                                    : Real(abs(c2) * step * step);
-      error_law_met = is_finite(left) && point(4 * left) <= point(rel * abs(next));
+      error_law_met = comparable_estimate(left) && point(4 * left) <= point(rel * abs(next));
     }
     if (is_finite(next) && (step <= point(rel * abs(x)) || (error_law_met && next >= out.lo && next <= out.hi))) {
       out.root = next;

@@ -63,23 +63,53 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
     last = f.at(x);
     return sample(last, x);
   };
-  // On enclosures the estimate needs only half the bits: the interval Newton step from it squares its error.
-  const root_bracket<Real> r =
-      bracketed_newton(evaluate, lo, hi, guess, is_enclosure_v<Real> ? tolerance<Real>(tol.bits() / 2 + 8) : tol);
   if constexpr (is_enclosure_v<Real>) {
-    // The proof, and xi' at the root by the mean value form h(m) + h'(X) (root - m) of
-    // h = xi' - xi / s (flight_point::root_velocity), h' = xi'' - h / s.
-    const Real m = point_estimate(r.root);
-    const flight_point<Real> at_m = f.at(m);
-    const newton_sample<Real> g = sample(at_m, m);
-    flight_point<Real> on_box{};
-    const Real root = prove_simple_root(m, g.value, g.derivative, from_start ? Real(0) : lo, hi, [&](const Real& box) {
-      on_box = f.at(box);
-      return sample(on_box, box).derivative;
-    });
-    const Real v = at_m.root_velocity + (on_box.acceleration - on_box.root_velocity / on_box.s) * (root - m);
-    return {root, -nonnegative_part(-v), false, evaluations + r.evaluations + 2};  // xi' <= 0 at a first root
+    const Real piece_start = from_start ? Real(0) : lo;
+    // The proof from an estimate m, and xi' at the root by the mean value form h(m) + h'(X) (root - m)
+    // of h = xi' - xi / s (flight_point::root_velocity), h' = xi'' - h / s. The estimate needs only
+    // half the working bits: the interval Newton step from it squares its error.
+    auto prove_from = [&](const Real& m, int spent) -> landing<Real> {
+      const flight_point<Real> at_m = f.at(m);
+      const newton_sample<Real> g = sample(at_m, m);
+      flight_point<Real> on_box{};
+      const Real root = prove_simple_root(m, g.value, g.derivative, piece_start, hi, [&](const Real& box) {
+        on_box = f.at(box);
+        return sample(on_box, box).derivative;
+      });
+      const Real v = at_m.root_velocity + (on_box.acceleration - on_box.root_velocity / on_box.s) * (root - m);
+      return {root, -nonnegative_part(-v), false, evaluations + spent + 2};  // xi' <= 0 at a first root
+    };
+    // The estimate at 20 digits, then Newton steps at doubling precision (each doubles its bits),
+    // so that only the proof is paid at the working precision.
+    const int bits = precision_bits<Real>();
+    const int target = bits / 2 + 8;
+    constexpr int start_bits = 48;
+    if (bits > 4 * start_bits) {
+      try {
+        Real m;
+        int spent = 0;
+        {
+          const precision_scope<Real> low(20);
+          const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tolerance<Real>(start_bits));
+          m = r.root;
+          spent = r.evaluations;
+        }
+        for (int good = start_bits; good < target; good *= 2) {
+          const int step_bits = std::min(bits, 2 * good + 32);
+          const precision_scope<Real> step(static_cast<unsigned>((step_bits - 16) * 0.30103) + 1);
+          const newton_sample<Real> g = sample(f.at(m), m);
+          m = point_estimate(Real(m - g.value / g.derivative));
+          ++spent;
+        }
+        return prove_from(m, spent);
+      } catch (const undecided&) {
+        // A root the cheap estimate missed (a near-double root, say): the full search below.
+      }
+    }
+    const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tolerance<Real>(target));
+    return prove_from(point_estimate(r.root), r.evaluations);
   }
+  const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tol);
   // The root lies within a converged step of the last evaluation: carrying xi'
   // over that step is as accurate as a new evaluation, and cheaper.
   Real v = f.velocity_after(last, Real(r.root - last.s));
@@ -105,7 +135,7 @@ Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, con
   const Real p = point(gap_a + t * (m0 + t * (c2 + t * c3)));
   const Real dp = point(m0 + t * (2 * c2 + t * 3 * c3));
   if (dp < Real(0)) t = point(t - p / dp);
-  if (!is_finite(t) || !(t > Real(0) && t < Real(1))) t = point(Real(1) - gap_b / m1);
+  if (!comparable_estimate(t) || !(t > Real(0) && t < Real(1))) t = point(Real(1) - gap_b / m1);
   return point(a) + t * h;
 }
 
@@ -222,7 +252,17 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
               return newton_sample<Real>{-at_min.velocity, -at_min.acceleration, Real(0), Real(0), crosses || clear};
             };
             const Real guess = point_estimate(Real(a - velocity_a * (b - a) / (fb.velocity - velocity_a)));
-            const root_bracket<Real> minimum = bracketed_newton(evaluate, a, b, guess, tol);
+            const root_bracket<Real> minimum = [&] {
+              if constexpr (is_enclosure_v<Real>) {
+                // Its decisions hold at any precision: try 20 digits first, the working ones
+                // only if those do not decide (a flight that nearly grazes).
+                const precision_scope<Real> low(20);
+                const root_bracket<Real> cheap = bracketed_newton(evaluate, a, b, guess, tolerance<Real>(48));
+                if (cheap.stopped) return cheap;
+                evaluations += cheap.evaluations;
+              }
+              return bracketed_newton(evaluate, a, b, guess, tol);
+            }();
             evaluations += minimum.evaluations;
             if (crosses) {
               // Near the minimum xi is a parabola: start Newton at its left root, not at
