@@ -38,6 +38,7 @@ add_library(chatter
   src/instantiate_ball.cpp
   src/ball.cpp
   src/analysis/proven_return_number.cpp
+  src/analysis/proven_threshold.cpp
   src/io/real_text.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC

@@ -6,6 +6,7 @@
 // phase 1/2 - tau with velocity w / r: c(1/2 - tau) = c(tau), so one landing
 // solver serves both directions. Phases are kept absolute; the reduced phase
 // tau - floor(tau) (exact) is used for everything periodic.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string_view>
@@ -100,8 +101,15 @@ class impact_map {
   }
 
   // On enclosures a decision that the balls do not settle ends the step as event::undecided.
+  // A step computes with 64 bits more than the state still has right (at most the working
+  // precision): along a chaotic orbit the radius eats the bits, and rounding far below the
+  // radius would only cost time.
   step_result<Real> decided_step(const impact_state<Real>& x, direction d) const {
     if constexpr (is_enclosure_v<Real>) {
+      const long working = precision_bits<Real>();
+      const long accurate = std::clamp(std::min(accuracy_bits(x.tau), accuracy_bits(x.w)), 0L, working);  // exact: huge
+      const long bits = std::min(working, accurate + 64);
+      const precision_scope<Real> enough(static_cast<unsigned>(static_cast<double>(bits - 16) * 0.30103) + 1);
       try {
         return d == direction::forward ? forward_step(x) : backward_step(x);
       } catch (const undecided& e) {

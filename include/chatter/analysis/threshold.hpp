@@ -45,16 +45,25 @@ constexpr std::string_view to_string(threshold_side s) {
 inline constexpr std::int64_t threshold_impact_budget = 100000;
 
 // The predicate at kappa (> 1): below iff the detachment trajectory rests strictly before tau_D + 1.
+// It starts from its first impact x_1 = P(tau_D, 0) (the lift-off by the stick rule, so that no
+// computed phase is snapped to tau_D), whose next detachment instant is tau_D + 1 unless the
+// first flight already passes it. On balls a decision the enclosures do not settle makes the
+// side undecided.
 template <real_number Real>
 threshold_side detachment_side(const Real& kappa, const Real& r) {
   const impact_map<Real> map{parameters<Real>(kappa, r)};
   if (!map.phases().lifts_off) throw error("threshold: kappa must be > 1 (a detachment phase)");
-  const chattering_region_test<Real> t =
-      chatters_before_detachment(map, {map.phases().tau_d, Real(0)}, threshold_impact_budget);
-  switch (t.verdict) {
-    case region_verdict::inside: return t.tau_inf < t.detachment ? threshold_side::below : threshold_side::above;
-    case region_verdict::outside: return threshold_side::above;
-    case region_verdict::undecided: return threshold_side::undecided;
+  try {
+    const step_result<Real> lift_off = map.forward(resting_before_detachment<Real>());
+    if (lift_off.what == event::undecided) return threshold_side::undecided;
+    if (!(lift_off.state.tau < map.phases().tau_d + Real(1))) return threshold_side::above;
+    const chattering_region_test<Real> t = chatters_before_detachment(map, lift_off.state, threshold_impact_budget);
+    switch (t.verdict) {
+      case region_verdict::inside: return t.tau_inf < t.detachment ? threshold_side::below : threshold_side::above;
+      case region_verdict::outside: return threshold_side::above;
+      case region_verdict::undecided: return threshold_side::undecided;
+    }
+  } catch (const undecided&) {
   }
   return threshold_side::undecided;
 }
@@ -78,12 +87,33 @@ struct threshold_scan {
   Real last = Real(4);
 };
 
+// Halves a bracket (below, above) of kappa_hat(r) to a relative width of 2^-bits, or until a
+// kappa is undecided (then `undecided` is set and the bracket is the last proven one).
+template <real_number Real>
+threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> b, int bits) {
+  using std::ldexp;
+  const Real width = ldexp(Real(1), -bits);
+  b.undecided = false;
+  // The kappa tried are points (midpoints on balls), so the bracket's ends are exact.
+  while (point_estimate(Real(b.above - b.below)) > point_estimate(Real(width * b.above))) {
+    const Real mid = point_estimate(Real((b.below + b.above) / 2));
+    if (!(mid > b.below && mid < b.above)) break;
+    ++b.evaluations;
+    const threshold_side s = detachment_side(mid, r);
+    if (s == threshold_side::undecided) {
+      b.undecided = true;
+      break;
+    }
+    (s == threshold_side::below ? b.below : b.above) = mid;
+  }
+  return b;
+}
+
 // kappa_hat(r) by bisection of detachment_side: the first change from below to above on the
 // scan grid, then halving to a relative width of 2^-bits (default: the type's bits - 8).
 // Throws chatter::error if the scan finds no change or meets an undecided kappa.
 template <real_number Real>
 threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Real> scan = {}) {
-  using std::ldexp;
   if (!parameters<Real>::valid_r(r)) throw error(std::string("threshold: ") + parameters<Real>::r_rule);
   if (bits <= 0) bits = precision_bits<Real>() - 8;
   int evaluations = 0;
@@ -102,19 +132,7 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
     if (s == threshold_side::undecided) throw error("threshold: undecided kappa on the scan grid");
     lo = hi;
   }
-  const Real width = ldexp(Real(1), -bits);
-  bool undecided = false;
-  while (hi - lo > width * hi) {
-    const Real mid = (lo + hi) / 2;
-    if (!(mid > lo && mid < hi)) break;
-    const threshold_side s = side(mid);
-    if (s == threshold_side::undecided) {
-      undecided = true;
-      break;
-    }
-    (s == threshold_side::below ? lo : hi) = mid;
-  }
-  return {lo, hi, evaluations, undecided};
+  return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits);
 }
 
 }  // namespace chatter

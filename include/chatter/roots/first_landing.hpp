@@ -261,7 +261,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
                 if (cheap.stopped) return cheap;
                 evaluations += cheap.evaluations;
               }
-              return bracketed_newton(evaluate, a, b, guess, tol);
+              return bracketed_newton(evaluate, a, b, guess, is_enclosure_v<Real> ? tolerance<Real>() : tol);
             }();
             evaluations += minimum.evaluations;
             if (crosses) {
