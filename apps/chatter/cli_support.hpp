@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/chatter.hpp"
 #include "chatter/sweep/grid.hpp"
 
@@ -82,6 +83,14 @@ Real parse_velocity(std::string_view option, std::string_view text) {
   if (w < Real(0)) throw error(std::string(option) + " '" + std::string(text) + "': w must be >= 0");
   return w;
 }
+
+// For --precision auto: the decimal texts of an option that takes one value (or, with
+// grid_allowed, a grid A:B:N), the form checked as parse_grid does and both ends on enclosures
+// wide enough to tell the decimals apart, by `valid` (named by `rule` in the error).
+std::vector<decimal_parameter> parse_decimal_values(std::string_view option, const std::string& text, bool grid_allowed,
+                                                    bool (*valid)(const ball&), const char* rule);
+bool valid_r_enclosure(const ball& r);    // 0 < r < 1
+bool lifts_off_enclosure(const ball& kappa);  // kappa > 1
 
 // Standard input split into lines, '\r' removed.
 std::vector<std::string> read_lines(std::istream& in);

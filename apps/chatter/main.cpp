@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("return-number", "Return number R(kappa) of the detachment trajectory, with its reliability");
   setup_return_number(*return_number_app, return_number);
   threshold_options threshold;
-  setup_threshold(*app.add_subcommand("threshold", "The threshold kappa_hat(r) and its curve"), threshold);
+  CLI::App* threshold_app = app.add_subcommand("threshold", "The threshold kappa_hat(r) and its curve");
+  setup_threshold(*threshold_app, threshold);
 
   try {
     app.parse(argc, argv);
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("discontinuity")) run_discontinuity(discontinuity, std::cout);
     if (app.got_subcommand("icr")) run_icr(icr, std::cin, std::cout);
     if (app.got_subcommand("return-number")) run_return_number(return_number, std::cout, *return_number_app);
-    if (app.got_subcommand("threshold")) run_threshold(threshold, std::cout);
+    if (app.got_subcommand("threshold")) run_threshold(threshold, std::cout, *threshold_app);
     std::cout.flush();
     return 0;
   } catch (const CLI::CallForHelp& e) {

@@ -154,41 +154,11 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
 }
 
 
-// The decimal texts of --kappa (one value or A:B:N) with their rules checked on enclosures.
-std::vector<decimal_parameter> kappa_decimals(const std::string& text) {
-  std::vector<decimal_parameter> grid;
-  if (text.find(':') != std::string::npos) {
-    const linear_grid<double> g = parse_option_grid<double>(text);  // the form, N and its rules
-    const auto c1 = text.find(':');
-    const auto c2 = text.find(':', c1 + 1);
-    grid = decimal_grid(text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), g.n);
-  } else {
-    parse_option<double>("--kappa", text);
-    grid = {{text, text, 0, 1}};
-  }
-  // Decimals of n digits are told apart from 1 with about 3.4 n bits.
-  const precision_scope<ball> scope(static_cast<unsigned>(text.size() + 20));
-  for (const decimal_parameter& end : {grid.front(), grid.back()}) {
-    if (!(end.enclose() > ball(1))) {
-      throw error("--kappa '" + text + "': every kappa must be > 1 (the return number needs a detachment phase)");
-    }
-  }
-  if (grid.size() > 1 && !(ball::from_decimal(grid.front().first) < ball::from_decimal(grid.front().last))) {
-    throw error("--kappa '" + text + "': the range must run upwards, A < B");
-  }
-  return grid;
-}
-
-decimal_parameter r_decimal(const std::string& text) {
-  parse_option<double>("--r", text);
-  const precision_scope<ball> scope(static_cast<unsigned>(text.size() + 20));
-  if (!parameters<ball>::valid_r(ball::from_decimal(text))) throw error("--r '" + text + "': " + parameters<double>::r_rule);
-  return {text, text, 0, 1};
-}
-
 void run_proven(const return_number_options& o, std::ostream& out) {
-  const decimal_parameter r = r_decimal(o.r);
-  const std::vector<decimal_parameter> kappa = kappa_decimals(o.kappa);
+  const decimal_parameter r = parse_decimal_values("--r", o.r, false, valid_r_enclosure, parameters<double>::r_rule).front();
+  const std::vector<decimal_parameter> kappa =
+      parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure,
+                           "every kappa must be > 1 (the return number needs a detachment phase)");
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");

@@ -6,6 +6,7 @@
 #include <memory>
 #include <ostream>
 
+#include "chatter/analysis/proven_threshold.hpp"
 #include "chatter/analysis/threshold.hpp"
 #include "chatter/plot/figure.hpp"
 #include "chatter/sweep/parallel.hpp"
@@ -18,7 +19,11 @@ namespace chatter::cli {
 
 void setup_threshold(CLI::App& app, threshold_options& o) {
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1, or a grid A:B:N of them (the curve)")->required();
-  app.add_option("--precision", o.precision, "double, long-double, quad, mpfr50 or mpfr:D (D decimal digits)")
+  app.add_option("--precision", o.precision,
+                 "double, long-double, quad, mpfr50 or mpfr:D (D decimal digits); or auto: proven on balls")
+      ->capture_default_str();
+  app.add_option("--max-digits", o.max_digits, "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
+      ->check(CLI::Range(20, 100000))
       ->capture_default_str();
   app.add_option("--digits", o.digits, "Bisect to this many significant digits (default: what the precision supports)")
       ->check(CLI::Range(1, 100000));
@@ -33,7 +38,13 @@ void setup_threshold(CLI::App& app, threshold_options& o) {
       "decimal prefix of the final bracket [below, above] (digits significant digits), evaluations the predicate's\n"
       "evaluations. The bracket is that of the predicate as computed: rounding in the orbit can move its last\n"
       "digit or two, so check them against a second precision (quad and mpfr:60 agree to 32 digits at r = 0.8).\n"
-      "r is read in the chosen precision (so 0.8 is the nearest double in double, the nearest quad in quad).");
+      "r is read in the chosen precision (so 0.8 is the nearest double in double, the nearest quad in quad).\n"
+      "\n"
+      "--precision auto encloses kappa_hat on balls (Arb): r is the decimal as typed, enclosed at each working\n"
+      "precision (never rounded through double); every kappa of the bisection is decided on enclosures, so\n"
+      "below and above are exact points on proven sides. Where a kappa next to kappa_hat is undecided, the\n"
+      "bisection resumes from its proven bracket with twice the digits, up to --max-digits. --digits defaults to\n"
+      "30 there; a column 'proven' is 1 iff the bracket reached them.");
 }
 
 namespace {
@@ -117,9 +128,59 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
   if (file) file->commit();
 }
 
+
+void run_proven(const threshold_options& o, std::ostream& out) {
+  const std::vector<decimal_parameter> grid =
+      parse_decimal_values("--r", o.r, true, valid_r_enclosure, parameters<double>::r_rule);
+  if (!o.plot.empty() && grid.size() < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
+  const int digits = o.digits > 0 ? o.digits : 30;
+  if (digits + 20 > o.max_digits) {
+    throw error(fmt::format("--digits {}: needs at least {} working digits, more than --max-digits {}", digits, digits + 20,
+                            o.max_digits));
+  }
+  std::unique_ptr<output_file> file = open_output(o.out);
+  std::unique_ptr<output_file> figure_file = open_figure(o.plot);
+  std::vector<proven_threshold> results(grid.size());
+  progress_bar bar("threshold");
+  const auto n = static_cast<std::int64_t>(grid.size());
+  parallel_for(
+      n, n > 1 ? thread_count(o.threads) : 1U,
+      [&](std::int64_t i) {
+        results[static_cast<std::size_t>(i)] = proven_kappa_hat(grid[static_cast<std::size_t>(i)], digits, o.max_digits);
+      },
+      [&](std::int64_t done) { bar.update(done, n); });
+  std::string text = "r,kappa_hat,digits,below,above,evaluations,proven\n";
+  std::vector<double> rs, ks;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const proven_threshold& t = results[i];
+    const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
+    // below and above are exact points: enough digits to show where they part and one more.
+    const std::string below = midpoint_text(t.below, digits + 6), above = midpoint_text(t.above, digits + 6);
+    const auto [prefix, shared] = common_prefix(below, above);
+    const std::string r = grid[i].count == 1 ? grid[i].first : midpoint_text(grid[i].enclose(), 17);
+    text += fmt::format("{},{},{},{},{},{},{}\n", r, prefix, shared, below, above, t.evaluations, t.proven ? 1 : 0);
+    rs.push_back(grid[i].estimate());
+    ks.push_back(static_cast<double>(t.below));
+  }
+  if (figure_file) {
+    double top = 1;
+    for (double k : ks) top = std::max(top, k);
+    plot::figure f("threshold κ̂(r), proven on balls: the detachment trajectory stops resting before τ_D + 1",
+                   {0, 1, "r"}, {1, top + 0.1, "κ̂"});
+    f.line(rs, ks, {0.1, 0.25, 0.8}, 2.0, "κ̂(r)");
+    f.points(rs, ks, {0.1, 0.25, 0.8}, 2.5);
+    save_figure(f, *figure_file);
+  }
+  std::ostream& sink = file ? file->stream() : out;
+  sink << text;
+  if (file) file->commit();
+}
+
 }  // namespace
 
-void run_threshold(const threshold_options& o, std::ostream& out) {
+void run_threshold(const threshold_options& o, std::ostream& out, const CLI::App& app) {
+  if (o.precision == "auto") return run_proven(o, out);
+  if (app.count("--max-digits") > 0) throw error("--max-digits " + std::to_string(o.max_digits) + ": needs --precision auto");
   const precision_choice p = parse_precision_choice("--precision", o.precision);
   const precision_scope<mpfr_dynamic> scope(p.digits10);
   with_precision_choice(p, [&]<class Real>() { run_typed<Real>(o, p.digits10, out); });

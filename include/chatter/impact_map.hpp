@@ -101,13 +101,14 @@ class impact_map {
   }
 
   // On enclosures a decision that the balls do not settle ends the step as event::undecided.
-  // A step computes with 64 bits more than the state still has right (at most the working
-  // precision): along a chaotic orbit the radius eats the bits, and rounding far below the
-  // radius would only cost time.
+  // A step computes with 64 bits more than the state's more accurate value still has right (at
+  // most the working precision): along a chaotic orbit the radius eats the bits, and rounding
+  // far below the radius would only cost time. (The less accurate value would not do: near the
+  // border of the chattering region w keeps few bits while tau must keep all of its own.)
   step_result<Real> decided_step(const impact_state<Real>& x, direction d) const {
     if constexpr (is_enclosure_v<Real>) {
       const long working = precision_bits<Real>();
-      const long accurate = std::clamp(std::min(accuracy_bits(x.tau), accuracy_bits(x.w)), 0L, working);  // exact: huge
+      const long accurate = std::clamp(std::max(accuracy_bits(x.tau), accuracy_bits(x.w)), 0L, working);  // exact: huge
       const long bits = std::min(working, accurate + 64);
       const precision_scope<Real> enough(static_cast<unsigned>(static_cast<double>(bits - 16) * 0.30103) + 1);
       try {

@@ -282,6 +282,16 @@ t=$("$chatter" threshold --r 0.8 --precision double | tail -1 | cut -d, -f2)
 [ "$t" = "1.2234689941404" ] && pass || fail "threshold double: $t"
 [ "$("$chatter" threshold --r 0.3:0.9:4 --digits 8 --plot "$tmp/t.png" | wc -l)" -eq 5 ] && [ "$(wc -c <"$tmp/t.png")" -gt 10000 ] && pass || fail "threshold curve"
 
+# ---- threshold --precision auto: kappa_hat enclosed on balls ----
+expect_error "threshold auto max-digits low" "" threshold --r 0.8 --precision auto --max-digits 5
+expect_error "threshold max-digits without auto" "" threshold --r 0.8 --max-digits 100
+expect_error "threshold auto digits above ceiling" "" threshold --r 0.8 --precision auto --digits 100 --max-digits 50
+expect_error "threshold auto r nan" "" threshold --r nan --precision auto
+expect_error "threshold auto r 1" "" threshold --r 1 --precision auto
+expect_error "threshold auto r grid to 1" "" threshold --r 0.5:1:3 --precision auto
+expect_error "threshold auto plot single r" "" threshold --r 0.8 --precision auto --plot "$tmp/t.png"
+t=$("$chatter" threshold --r 0.8 --precision auto --digits 20 | tail -1)
+[ "$(echo "$t" | cut -d, -f2 | cut -c1-21)" = "1.2234689941404407631" ] && [ "$(echo "$t" | cut -d, -f7)" = "1" ] && pass || fail "threshold auto: $t"
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 
