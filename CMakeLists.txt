@@ -39,6 +39,7 @@ add_library(chatter
   src/ball.cpp
   src/analysis/proven_return_number.cpp
   src/analysis/proven_threshold.cpp
+  src/analysis/proven_orbit.cpp
   src/io/real_text.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC

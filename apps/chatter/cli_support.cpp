@@ -4,9 +4,13 @@
 
 namespace chatter::cli {
 
-void add_precision_option(CLI::App& app, std::string& precision) {
-  app.add_option("--precision", precision, "Real type of the computation and of parsing the input")
-      ->check(CLI::IsMember(precision_names))
+void add_precision_option(CLI::App& app, std::string& precision, bool with_auto) {
+  std::vector<std::string> names = precision_names;
+  if (with_auto) names.push_back("auto");
+  app.add_option("--precision", precision,
+                 with_auto ? "Real type of the computation and of parsing the input, or auto: proven on balls"
+                           : "Real type of the computation and of parsing the input")
+      ->check(CLI::IsMember(names))
       ->capture_default_str();
 }
 

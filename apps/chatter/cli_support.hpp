@@ -17,7 +17,8 @@ namespace chatter::cli {
 // The --precision values, in the order --help lists them.
 inline const std::vector<std::string> precision_names = {"double", "long-double", "quad", "mpfr50"};
 
-void add_precision_option(CLI::App& app, std::string& precision);
+// with_auto: also 'auto', proven on balls (the subcommand handles it before with_precision).
+void add_precision_option(CLI::App& app, std::string& precision, bool with_auto = false);
 
 // Calls f.template operator()<Real>() with the real type named by `name`.
 template <class F>

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   map_options map;
   setup_map(*app.add_subcommand("map", "One step of the impact map P (or P^-1) for states read from stdin"), map);
   orbit_options orbit;
-  setup_orbit(*app.add_subcommand("orbit", "The impact sequence from one state"), orbit);
+  CLI::App* orbit_app = app.add_subcommand("orbit", "The impact sequence from one state");
+  setup_orbit(*orbit_app, orbit);
   bifurcation_options bifurcation;
   setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"), bifurcation);
   lambda_options lambda;
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
-    if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout);
+    if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <vector>
 
+#include "chatter/analysis/proven_orbit.hpp"
 #include "chatter/plot/figure.hpp"
 #include "cli_support.hpp"
 #include "output_file.hpp"
@@ -25,17 +26,95 @@ void setup_orbit(CLI::App& app, orbit_options& o) {
   app.add_option("--zeno", o.zeno, "Accumulation points (forward only): resolve, stall or underflow")
       ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
       ->capture_default_str();
-  add_precision_option(app, o.precision);
+  add_precision_option(app, o.precision, true);
+  app.add_option("--max-digits", o.max_digits, "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
+      ->check(CLI::Range(20, 100000))
+      ->capture_default_str();
   app.add_option("--plot", o.plot, "Draw the impacts in the (tau mod 1, w) plane as PNG or SVG");
   app.footer(
       "Writes CSV 'n,tau,w,flight_time,event,tail_impacts', row 0 being the initial state. An accumulation point\n"
       "is one row (event 'accumulation', or 'stuck' with --zeno stall): tau is tau_inf, w = 0, flight_time the\n"
       "duration of the summed chattering tail, tail_impacts the impacts of that tail a double iteration would take\n"
       "before underflowing. The orbit ends early at events rest, escape and stuck; --summary then reports the\n"
-      "impacts actually computed.");
+      "impacts actually computed.\n"
+      "\n"
+      "--precision auto computes the orbit on balls (Arb): kappa, r, tau and w are the decimals as typed,\n"
+      "enclosed at the working precision (never rounded through double); every decision of every step is made\n"
+      "on enclosures, and the digits are doubled until all n steps are decided with at least 17 correct digits\n"
+      "(up to --max-digits; n at most 100000). Every digit printed is proven (to one unit in the last) and each\n"
+      "value is followed by its radius: 'n,tau,tau_radius,w,w_radius,flight_time,flight_time_radius,event,\n"
+      "tail_impacts'. With --summary the line adds 'digits=D proven=0|1'. --zeno underflow is refused there:\n"
+      "it is a floating-point artefact.");
 }
 
-void run_orbit(const orbit_options& o, std::ostream& out) {
+namespace {
+
+std::vector<double> reduced_phases(const std::vector<step_result<ball>>& steps, const ball& tau0) {
+  std::vector<double> out{static_cast<double>(tau0) - std::floor(static_cast<double>(tau0))};
+  for (const step_result<ball>& s : steps) {
+    const double t = static_cast<double>(s.state.tau);
+    out.push_back(t - std::floor(t));
+  }
+  return out;
+}
+
+void run_proven(const orbit_options& o, std::ostream& out) {
+  if (o.zeno == "underflow") throw error("--zeno underflow: a floating-point artefact, not available with --precision auto");
+  if (o.impacts > 100000) {
+    throw error("-n " + std::to_string(o.impacts) + ": at most 100000 impacts with --precision auto");
+  }
+  auto one = [](std::string_view option, const std::string& text, bool (*valid)(const ball&), const char* rule) {
+    return parse_decimal_values(option, text, false, valid, rule).front();
+  };
+  proven_orbit_request q;
+  q.kappa = one("--kappa", o.kappa, [](const ball& k) { return parameters<ball>::valid_kappa(k); }, parameters<double>::kappa_rule);
+  q.r = one("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
+  q.tau = one("--tau", o.tau, [](const ball&) { return true; }, "");
+  q.w = one("--w", o.w, [](const ball& w) { return !(w < ball(0)); }, "w must be >= 0");
+  q.impacts = o.impacts;
+  q.policy = zeno_policy_named(o.zeno);
+  q.inverse = o.inverse;
+  q.max_digits = o.max_digits;
+  std::unique_ptr<output_file> figure_file = open_figure(o.plot);
+  const proven_orbit p = compute_proven_orbit(q);
+  const precision_scope<ball> scope(static_cast<unsigned>(p.digits));
+  if (figure_file) {
+    std::vector<double> velocities{q.w.estimate()};
+    for (const step_result<ball>& s : p.steps) velocities.push_back(static_cast<double>(s.state.w));
+    double top = 0;
+    for (double w : velocities) top = std::max(top, w);
+    plot::figure f(fmt::format("impacts proven on balls: \u03ba = {}, r = {}, from ({}, {}), {} impacts", o.kappa, o.r,
+                               o.tau, o.w, p.steps.size()),
+                   {0, 1, "\u03c4 mod 1"}, {-0.02 * (top + 0.01), 1.05 * top + 0.01, "w"});
+    f.points(reduced_phases(p.steps, q.tau.enclose()), velocities, {0.1, 0.25, 0.8}, 1.5);
+    save_figure(f, *figure_file);
+  }
+  constexpr int shown = 25;  // at most; Arb prints only the digits the radius leaves correct
+  if (o.summary) {
+    out << fmt::format("impacts={} tau={} w={} event={} digits={} proven={}\n", p.end.steps,
+                       midpoint_text(p.end.state.tau, shown), midpoint_text(p.end.state.w, shown), to_string(p.end.last),
+                       p.digits, p.proven ? 1 : 0);
+  } else {
+    fmt::memory_buffer buffer;
+    fmt::format_to(std::back_inserter(buffer),
+                   "n,tau,tau_radius,w,w_radius,flight_time,flight_time_radius,event,tail_impacts\n0,{},{},{},{},0,0,start,0\n",
+                   o.tau, radius_text(q.tau.enclose()), o.w, radius_text(q.w.enclose()));
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+      const step_result<ball>& s = p.steps[i];
+      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{},{}\n", i + 1, midpoint_text(s.state.tau, shown),
+                     radius_text(s.state.tau), midpoint_text(s.state.w, shown), radius_text(s.state.w),
+                     midpoint_text(s.flight_time, shown), radius_text(s.flight_time), to_string(s.what), s.tail_impacts);
+    }
+    out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  }
+  if (!p.proven) std::cerr << "orbit: not proven at " << p.digits << " digits: " << p.reason << '\n';
+}
+
+}  // namespace
+
+void run_orbit(const orbit_options& o, std::ostream& out, const CLI::App& app) {
+  if (o.precision == "auto") return run_proven(o, out);
+  if (app.count("--max-digits") > 0) throw error("--max-digits " + std::to_string(o.max_digits) + ": needs --precision auto");
   with_precision(o.precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
     const impact_state<Real> x0{parse_option<Real>("--tau", o.tau), parse_velocity<Real>("--w", o.w)};

@@ -19,9 +19,11 @@ struct orbit_options {
   std::string zeno = "resolve";
   std::string plot;
   std::string precision = "double";
+  int max_digits = 20000;  // --precision auto: the ladder's last rung
 };
 
 void setup_orbit(CLI::App& app, orbit_options& options);
-void run_orbit(const orbit_options& options, std::ostream& out);
+// app: the subcommand, which tells the options given from the defaults.
+void run_orbit(const orbit_options& options, std::ostream& out, const CLI::App& app);
 
 }  // namespace chatter::cli

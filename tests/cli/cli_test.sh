@@ -292,6 +292,18 @@ expect_error "threshold auto r grid to 1" "" threshold --r 0.5:1:3 --precision a
 expect_error "threshold auto plot single r" "" threshold --r 0.8 --precision auto --plot "$tmp/t.png"
 t=$("$chatter" threshold --r 0.8 --precision auto --digits 20 | tail -1)
 [ "$(echo "$t" | cut -d, -f2 | cut -c1-21)" = "1.2234689941404407631" ] && [ "$(echo "$t" | cut -d, -f7)" = "1" ] && pass || fail "threshold auto: $t"
+# ---- orbit --precision auto: every printed digit proven ----
+expect_error "orbit auto underflow" "" orbit --kappa 1.8 --r 0.8 -n 5 --precision auto --zeno underflow
+expect_error "orbit auto too many impacts" "" orbit --kappa 1.8 --r 0.8 -n 200000 --precision auto
+expect_error "orbit max-digits without auto" "" orbit --kappa 1.8 --r 0.8 -n 5 --max-digits 100
+expect_error "orbit auto tau nan" "" orbit --kappa 1.8 --r 0.8 -n 5 --precision auto --tau nan
+expect_error "orbit auto w negative" "" orbit --kappa 1.8 --r 0.8 -n 5 --precision auto --w -1
+expect_error "orbit auto r 1" "" orbit --kappa 1.8 --r 1 -n 5 --precision auto
+# The first impact from (0, 1) at kappa = 1.8 against the 50-digit MPFR map (0.467105010192853848443211...).
+o=$("$chatter" orbit --kappa 1.8 --r 0.8 -n 3 --precision auto | sed -n 3p)
+[ "$(echo "$o" | cut -d, -f2 | cut -c1-24)" = "0.4671050101928538484432" ] && [ "$(echo "$o" | cut -d, -f8)" = "flight" ] && pass || fail "orbit auto: $o"
+o=$("$chatter" orbit --kappa 1.8 --r 0.8 -n 100 --precision auto --summary)
+echo "$o" | grep -q "impacts=100 .* proven=1" && pass || fail "orbit auto summary: $o"
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 
