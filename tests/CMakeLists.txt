@@ -19,7 +19,8 @@ chatter_test(analysis_tests analysis_brute_force_test.cpp analysis_periodic_orbi
 find_package(Threads REQUIRED)
 target_link_libraries(analysis_tests PRIVATE Threads::Threads)
 chatter_test(analysis_return_tests analysis_return_number_test.cpp analysis_threshold_test.cpp
-             analysis/proven_return_number_test.cpp analysis/proven_threshold_test.cpp)
+             analysis/proven_return_number_test.cpp analysis/proven_threshold_test.cpp
+             analysis/proven_orbit_test.cpp)
 target_link_libraries(analysis_return_tests PRIVATE Threads::Threads)
 chatter_test(io_tests io/real_text_test.cpp)
 
