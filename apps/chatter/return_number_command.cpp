@@ -200,7 +200,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
                 fmt::format("proven return number R, r = {}, R_max = {}: {} of {} proven", o.r, o.max_impacts, proven,
                             results.size()),
                 kappa.front().estimate(), kappa.back().estimate(), o.max_impacts, "proven R", "",
-                "proven no return (R > R_max)");
+                "proven no return");
   }
   std::ostream& sink = file ? file->stream() : out;
   sink.write(text.data(), static_cast<std::streamsize>(text.size()));
