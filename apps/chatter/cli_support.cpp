@@ -25,6 +25,10 @@ std::vector<decimal_parameter> parse_decimal_values(std::string_view option, con
     } catch (const error& e) {
       throw error(name + ": " + e.what());
     }
+    if (g.n > max_decimal_grid) {
+      throw error(name + " '" + text + "': at most " + std::to_string(max_decimal_grid) +
+                  " values with --precision auto (each is a proof of its own)");
+    }
     const auto c1 = text.find(':');
     const auto c2 = text.find(':', c1 + 1);
     values = decimal_grid(text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), g.n);

@@ -88,6 +88,7 @@ Real parse_velocity(std::string_view option, std::string_view text) {
 // For --precision auto: the decimal texts of an option that takes one value (or, with
 // grid_allowed, a grid A:B:N), the form checked as parse_grid does and both ends on enclosures
 // wide enough to tell the decimals apart, by `valid` (named by `rule` in the error).
+inline constexpr std::int64_t max_decimal_grid = 1000000;
 std::vector<decimal_parameter> parse_decimal_values(std::string_view option, const std::string& text, bool grid_allowed,
                                                     bool (*valid)(const ball&), const char* rule);
 bool valid_r_enclosure(const ball& r);    // 0 < r < 1

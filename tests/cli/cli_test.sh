@@ -282,6 +282,7 @@ t=$("$chatter" threshold --r 0.8 --precision double | tail -1 | cut -d, -f2)
 [ "$t" = "1.2234689941404" ] && pass || fail "threshold double: $t"
 [ "$("$chatter" threshold --r 0.3:0.9:4 --digits 8 --plot "$tmp/t.png" | wc -l)" -eq 5 ] && [ "$(wc -c <"$tmp/t.png")" -gt 10000 ] && pass || fail "threshold curve"
 
+expect_error "return-number auto huge grid" "" return-number --r 0.8 --kappa 1.25:2:999999999 --precision auto
 # ---- threshold --precision auto: kappa_hat enclosed on balls ----
 expect_error "threshold auto max-digits low" "" threshold --r 0.8 --precision auto --max-digits 5
 expect_error "threshold max-digits without auto" "" threshold --r 0.8 --max-digits 100
