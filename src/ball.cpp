@@ -224,21 +224,12 @@ ball epsilon<ball>() {
   return out;
 }
 
-ball sin_minus_identity_ratio(const ball& y) {
-  const ball y2 = y * y;
-  // Bits that sin y - y cancels: twice those of 1 / |y|.
+ball sin_minus_identity_ratio(const ball& y, const ball& sin_y) {
+  // Each term of the series gains the bits of 1 / y^2.
   const double magnitude = std::fabs(static_cast<double>(y));
-  const double lost = magnitude > 0 ? -2.0 * std::log2(magnitude) : 1e9;
-  if (lost * 24 < static_cast<double>(prec())) {
-    const slong saved = working_bits;
-    working_bits = prec() + static_cast<slong>(lost) + 16;
-    ball s;
-    arb_sin(s.get(), y.get(), prec());
-    ball out = (s - y) / y;
-    working_bits = saved;
-    arb_set_round(out.get(), out.get(), prec());
-    return out;
-  }
+  const double gained = magnitude > 0 ? -2.0 * std::log2(magnitude) : 1e9;
+  if (gained * 24 < static_cast<double>(prec())) return (sin_y - y) / y;
+  const ball y2 = y * y;
   const ball negligible = point_estimate(y2) * epsilon<ball>() / 64;
   ball term = -y2 / 6;
   ball sum = term;

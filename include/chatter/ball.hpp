@@ -127,10 +127,11 @@ ball two_pi<ball>();
 template <>
 ball epsilon<ball>();
 
-// (sin y - y) / y for |y| < 1/2 without cancellation: the series, summed as far as its terms
-// matter at this y plus a bound on the rest (it alternates with decreasing terms), where that
-// takes few terms; else sin y at the extra precision that the cancellation costs.
-ball sin_minus_identity_ratio(const ball& y);
+// (sin y - y) / y for |y| < 1/2: the series, summed as far as its terms matter at this y plus a
+// bound on the rest (it alternates with decreasing terms), where that takes few terms; else the
+// difference from sin_y. There it is as accurate as any form: y = 2 pi s carries the working
+// precision's relative radius, which sin y - y keeps as an absolute one however sin y is formed.
+ball sin_minus_identity_ratio(const ball& y, const ball& sin_y);
 
 // Bounds and shape of a ball.
 ball lower_bound(const ball& x);  // exact points

@@ -110,7 +110,7 @@ class impact_map {
       const long working = precision_bits<Real>();
       const long accurate = std::clamp(std::max(accuracy_bits(x.tau), accuracy_bits(x.w)), 0L, working);  // exact: huge
       const long bits = std::min(working, accurate + 64);
-      const precision_scope<Real> enough(static_cast<unsigned>(static_cast<double>(bits - 16) * 0.30103) + 1);
+      const precision_scope<Real> enough(typename precision_scope<Real>::bits{static_cast<int>(bits)});
       try {
         return d == direction::forward ? forward_step(x) : backward_step(x);
       } catch (const undecided& e) {

@@ -65,6 +65,15 @@ class precision_scope {
       }
     }
   }
+  // The precision in bits, for the types that keep it so.
+  struct bits {
+    int value;
+  };
+  explicit precision_scope(bits b)
+    requires in_bits
+      : previous_(static_cast<unsigned>(runtime_precision<Real>::bits())) {
+    runtime_precision<Real>::set_bits(b.value);
+  }
   precision_scope(const precision_scope&) = delete;
   precision_scope& operator=(const precision_scope&) = delete;
 

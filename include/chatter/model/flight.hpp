@@ -56,8 +56,8 @@ struct flight_point {
   Real gap_rate;      // (xi(s) - xi(0)) / s
   Real gap;           // xi(s)
   Real velocity;      // xi'(s)
-  Real acceleration;  // xi''(s) = -2 c(tau + s)
-  Real jerk;          // xi'''(s) = -4 pi kappa cos 2 pi (tau + s)
+  Real acceleration{};  // xi''(s) = -2 c(tau + s)
+  Real jerk{};          // xi'''(s) = -4 pi kappa cos 2 pi (tau + s)
   // Enclosures only: xi'(s) - xi(s) / s, formed without the initial velocity v (which cancels), so
   // at a root it is the landing velocity with no second dependence on v: ball arithmetic would
   // count v's radius three times over in xi'(m) + xi''(X) (root - m) (in chattering, a factor 3
@@ -99,7 +99,7 @@ Real sin_minus_identity_over_identity(const Real& y, const Real& sin_y) {
     return (sin_y - y) / y;
   }
   if constexpr (is_enclosure_v<Real>) {
-    return sin_minus_identity_ratio(y);  // ball.hpp
+    return sin_minus_identity_ratio(y, sin_y);  // ball.hpp
   }
   const std::vector<Real>& c = sin_series_coefficients<Real>();
   const Real y2 = y * y;
@@ -126,7 +126,9 @@ class flight {
   const Real& cos_start() const { return cos0_; }
   const flight_constants<Real>& constants() const { return *k_; }
 
-  flight_point<Real> at(const Real& s) const {
+  // derivatives: how many of xi', xi'', xi''' to form (the fewer, the cheaper on long
+  // significands); the rest are left 0.
+  flight_point<Real> at(const Real& s, int derivatives = 3) const {
     Real sp;
     Real cp;
 #ifdef CHATTER_COUNT_AT
@@ -137,29 +139,30 @@ class flight {
     const Real sin_y = 2 * sp * cp;
     const Real versine = 2 * sp * sp;  // 1 - cos y without cancellation
     using std::abs;
-    if (point_estimate(abs(y)) >= Real(1) / 2) return evaluate(s, sin_y, versine);
+    if (point_estimate(abs(y)) >= Real(1) / 2) return evaluate(s, sin_y, versine, derivatives);
     // Near s = 0 keep xi / s as the primary quantity: sp / s <= pi cannot
     // underflow, and the series carries sin y - y.
     const Real versine_over_s = 2 * sp * (sp / s);
     const Real forcing = k_->kappa_over_two_pi_sq *
                          (cos0_ * k_->two_pi * sin_minus_identity_over_identity(y, sin_y) - sin0_ * versine_over_s);
     const Real rate = v_ - s + forcing;
-    return complete(s, gap0_ + rate * s, rate, forcing, sin_y, versine);
+    return complete(s, gap0_ + rate * s, rate, forcing, sin_y, versine, derivatives);
   }
 
   // The same at a time s where the phase tau + s is known to have sine sin_end
   // and cosine cos_end (a detachment or attachment phase): no sincos needed.
   // 1 - cos y then comes from a difference, so this is used only for y >= 1,
   // where that costs at most a few ulps.
-  flight_point<Real> at_known_phase(const Real& s, const Real& sin_end, const Real& cos_end) const {
+  flight_point<Real> at_known_phase(const Real& s, const Real& sin_end, const Real& cos_end,
+                                    int derivatives = 3) const {
     const Real y = k_->two_pi * s;
-    if (point_estimate(y) < Real(1)) return at(s);
+    if (point_estimate(y) < Real(1)) return at(s, derivatives);
 #ifdef CHATTER_COUNT_KNOWN
     CHATTER_COUNT_KNOWN
 #endif
     const Real sin_y = sin_end * cos0_ - cos_end * sin0_;
     const Real versine = Real(1) - (cos_end * cos0_ + sin_end * sin0_);
-    return evaluate(s, sin_y, versine);
+    return evaluate(s, sin_y, versine, derivatives);
   }
 
   // xi'(p.s + d) from the evaluation p, for the small step d that a converged root
@@ -203,25 +206,27 @@ class flight {
  private:
   // xi and its derivatives from sin y and 1 - cos y, for y >= 1/2 where the
   // direct form of xi loses nothing.
-  flight_point<Real> evaluate(const Real& s, const Real& sin_y, const Real& versine) const {
+  flight_point<Real> evaluate(const Real& s, const Real& sin_y, const Real& versine, int derivatives) const {
     const Real y = k_->two_pi * s;
     const Real forcing = k_->kappa_over_two_pi_sq * (cos0_ * (sin_y - y) - sin0_ * versine);
     const Real rise = s * (v_ - s) + forcing;
-    return complete(s, gap0_ + rise, rise / s, is_enclosure_v<Real> ? Real(forcing / s) : Real(0), sin_y, versine);
+    return complete(s, gap0_ + rise, rise / s, is_enclosure_v<Real> ? Real(forcing / s) : Real(0), sin_y, versine,
+                    derivatives);
   }
 
   // forcing_rate: the forcing's part of (xi(s) - xi(0)) / s (used by enclosures only).
   flight_point<Real> complete(const Real& s, const Real& gap, const Real& rate, const Real& forcing_rate,
-                              const Real& sin_y, const Real& versine) const {
+                              const Real& sin_y, const Real& versine, int derivatives) const {
     flight_point<Real> p;
     p.s = s;
     p.gap_rate = rate;
     p.gap = gap;
-    p.velocity = v_ - 2 * s - k_->kappa_over_pi * (sin0_ * sin_y + cos0_ * versine);
-    p.acceleration = -2 * (Real(1) + k_->kappa * (sin0_ * (Real(1) - versine) + cos0_ * sin_y));
-    p.jerk = -2 * k_->two_pi * k_->kappa * (cos0_ * (Real(1) - versine) - sin0_ * sin_y);
+    const Real forcing_velocity = k_->kappa_over_pi * (sin0_ * sin_y + cos0_ * versine);
+    p.velocity = v_ - 2 * s - forcing_velocity;
+    if (derivatives >= 2) p.acceleration = -2 * (Real(1) + k_->kappa * (sin0_ * (Real(1) - versine) + cos0_ * sin_y));
+    if (derivatives >= 3) p.jerk = -2 * k_->two_pi * k_->kappa * (cos0_ * (Real(1) - versine) - sin0_ * sin_y);
     if constexpr (is_enclosure_v<Real>) {
-      p.root_velocity = -s - k_->kappa_over_pi * (sin0_ * sin_y + cos0_ * versine) - forcing_rate - gap0_ / s;
+      p.root_velocity = -s - forcing_velocity - forcing_rate - gap0_ / s;
     }
     return p;
   }

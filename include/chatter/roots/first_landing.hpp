@@ -49,10 +49,12 @@ namespace detail {
 template <real_number Real>
 landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
                             const tolerance<Real>& tol, int evaluations) {
-  auto sample = [&](const flight_point<Real>& p, const Real& x) {
+  // Value and slope only, where Newton's step and its proof need no more.
+  auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
     if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
       const Real inverse = Real(1) / x;
       const Real slope = (p.velocity - p.gap_rate) * inverse;
+      if (slope_only) return newton_sample<Real>{p.gap_rate, slope};
       const Real curvature = (p.acceleration - 2 * slope) * inverse;
       return newton_sample<Real>{p.gap_rate, slope, curvature, (p.jerk - 3 * curvature) * inverse};
     }
@@ -67,22 +69,39 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
     const Real piece_start = from_start ? Real(0) : lo;
     // The proof from an estimate m, and xi' at the root by the mean value form h(m) + h'(X) (root - m)
     // of h = xi' - xi / s (flight_point::root_velocity), h' = xi'' - h / s. The estimate needs only
-    // half the working bits: the interval Newton step from it squares its error.
-    auto prove_from = [&](const Real& m, int spent) -> landing<Real> {
-      const flight_point<Real> at_m = f.at(m);
-      const newton_sample<Real> g = sample(at_m, m);
-      flight_point<Real> on_box{};
-      const Real root = prove_simple_root(m, g.value, g.derivative, piece_start, hi, [&](const Real& box) {
-        on_box = f.at(box);
-        return sample(on_box, box).derivative;
-      });
-      const Real v = at_m.root_velocity + (on_box.acceleration - on_box.root_velocity / on_box.s) * (root - m);
-      return {root, -nonnegative_part(-v), false, evaluations + spent + 2};  // xi' <= 0 at a first root
-    };
-    // The estimate at 20 digits, then Newton steps at doubling precision (each doubles its bits),
-    // so that only the proof is paid at the working precision.
+    // half the working bits: the interval Newton step from it squares its error, times g'' / g'.
+    // For the same reason the slope over the box, which multiplies only m's error, needs only the
+    // other half. Where g'' / g' is large (a flight that nearly grazes) the enclosure comes out
+    // wider than the radii of the flight's data force; then one more Newton step at the working
+    // precision, from the values at m already in hand, and the proof again.
     const int bits = precision_bits<Real>();
     const int target = bits / 2 + 8;
+    using bits_scope = precision_scope<Real>;
+    using in_bits = typename precision_scope<Real>::bits;
+    auto prove_from = [&](Real m, int spent) -> landing<Real> {
+      for (bool refined = false;; refined = true) {
+        const flight_point<Real> at_m = f.at(m, 1);
+        const newton_sample<Real> g = sample(at_m, m, true);
+        flight_point<Real> on_box{};
+        const Real root = prove_simple_root(m, g.value, g.derivative, piece_start, hi, [&](const Real& box) {
+          const bits_scope half(in_bits{std::min(bits, bits - target + 48)});
+          on_box = f.at(box, 2);
+          return sample(on_box, box, true).derivative;
+        });
+        spent += 2;
+        using std::abs;
+        const Real forced = radius(g.value) / abs(point_estimate(g.derivative));
+        if (!refined && certainly_greater(radius(root), Real(4 * forced + ldexp(abs(m), 8 - bits)))) {
+          m = point_estimate(Real(m - point_estimate(g.value) / point_estimate(g.derivative)));
+          continue;
+        }
+        const Real v = at_m.root_velocity + (on_box.acceleration - on_box.root_velocity / on_box.s) * (root - m);
+        return {root, -nonnegative_part(-v), false, evaluations + spent};  // xi' <= 0 at a first root
+      }
+    };
+    // The estimate at 20 digits, then Newton steps at doubling precision (each doubles its bits)
+    // up to the target, so that only the proof is paid at the working precision. The goals are
+    // the target halved, so that the last step lands on it rather than past it.
     constexpr int start_bits = 48;
     if (bits > 4 * start_bits) {
       try {
@@ -94,10 +113,12 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
           m = r.root;
           spent = r.evaluations;
         }
-        for (int good = start_bits; good < target; good *= 2) {
-          const int step_bits = std::min(bits, 2 * good + 32);
-          const precision_scope<Real> step(static_cast<unsigned>((step_bits - 16) * 0.30103) + 1);
-          const newton_sample<Real> g = sample(f.at(m), m);
+        int steps = 0;
+        while ((start_bits << steps) < target) ++steps;
+        while (steps-- > 0) {
+          const int goal = (target + (1 << steps) - 1) >> steps;  // at most twice the bits before
+          const bits_scope step(in_bits{std::min(bits, goal + 32)});
+          const newton_sample<Real> g = sample(f.at(m, 1), m, true);
           m = point_estimate(Real(m - g.value / g.derivative));
           ++spent;
         }
@@ -203,9 +224,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     }
     if (b > a) {
       const flight_point<Real> fb =
-          last_piece ? f.at(b)
+          last_piece ? f.at(b, 1)
                      : f.at_known_phase(b, pieces.sin_boundary,
-                                        concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end));
+                                        concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);
       ++evaluations;
       if (concave) {
         if (fb.gap <= Real(0)) {
@@ -240,7 +261,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
               }
             };
             auto evaluate = [&](const Real& x) {
-              at_min = f.at(x);
+              at_min = f.at(x, 2);
               if (point_estimate(at_min.velocity) < Real(0)) {
                 min_lo = x;
               } else {
@@ -302,7 +323,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       if (b_jump > a) {
         const bool ends_concave = jump_odd != pieces.starts_concave;
         const flight_point<Real> fj = f.at_known_phase(
-            b_jump, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end));
+            b_jump, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);
         ++evaluations;
         a = b_jump;
         gap_a = fj.gap;
