@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+
 #include "chatter/real_types.hpp"
 
 namespace chatter {
@@ -34,7 +35,11 @@ proven_return proven_return_number_at(const decimal_parameter& kappa, const deci
   out.digits = digits;
   try {
     const impact_map<ball> map{parameters<ball>(kappa.enclose(), r.enclose())};
-    const detachment_return<ball> d = follow_detachment_orbit(map, max_return);
+    const detachment_return<ball> d =
+        follow_detachment_orbit(map, max_return, [&](std::int64_t n, const impact_state<ball>&) {
+          out.impacts = n;  // so that a decision thrown later still says how far the run got
+          return true;
+        });
     out.status = d.status;
     out.impacts = d.impacts;
     if (d.status == return_status::undecided) {
@@ -53,11 +58,37 @@ proven_return proven_return_number_at(const decimal_parameter& kappa, const deci
   return out;
 }
 
+namespace {
+
+// Digits that a run needs besides those its impacts lose (the decisions' own margin).
+constexpr int base_digits = 30;
+
+int digits_for(double loss_per_impact, std::int64_t impacts) {
+  return base_digits + static_cast<int>(std::ceil(loss_per_impact * static_cast<double>(impacts)));
+}
+
+}  // namespace
+
 int estimated_start_digits(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return) {
   const impact_map<double> map{parameters<double>(kappa.estimate(), r.estimate())};
   const detachment_return<double> d = follow_detachment_orbit(map, max_return);
-  const double transient = d.status == return_status::returned ? static_cast<double>(d.R) : static_cast<double>(d.impacts);
-  return 30 + static_cast<int>(std::ceil(0.6 * transient));
+  if (d.status == return_status::returned) return digits_for(0.6, d.R);
+  // No return in double: most likely none in truth either, and that run must go all the way.
+  // Balls lose more digits per impact than the orbit's neighbours diverge (their radii add up
+  // in absolute value, the wrapping effect): about 0.6 to 0.7 on the long transients at r = 0.8.
+  return digits_for(0.75, max_return + 2);
+}
+
+int next_rung_digits(const proven_return& failed, std::int64_t max_return) {
+  const int doubled = 2 * failed.digits;
+  if (failed.impacts <= 0) return doubled;
+  // The run lost its digits at a roughly constant rate; no run goes further than R_max impacts
+  // before its last chattering (which contracts and costs no digits).
+  const double loss = static_cast<double>(failed.digits - base_digits) / static_cast<double>(failed.impacts);
+  const int enough = digits_for(1.15 * loss, max_return + 2);
+  // At least a quarter more: a run that went (nearly) all the way may have stopped at a
+  // decision that needs a few more digits than its impacts lost.
+  return std::min(doubled, std::max(enough, failed.digits + failed.digits / 4));
 }
 
 proven_return proven_return_number(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return,
@@ -69,7 +100,7 @@ proven_return proven_return_number(const decimal_parameter& kappa, const decimal
     out = proven_return_number_at(kappa, r, max_return, digits);
     out.runs = runs;
     if (out.proven || digits >= ladder.max_digits) return out;
-    digits = std::min(ladder.max_digits, 2 * digits);
+    digits = std::min(ladder.max_digits, next_rung_digits(out, max_return));
   }
 }
 

@@ -60,6 +60,36 @@ TEST(ProvenReturnNumber, TheCeilingStopsTheLadder) {
   EXPECT_EQ(p.digits, 25);
 }
 
+TEST(ProvenReturnNumber, AFailedRunThatLostItsDigitsSizesTheNextRung) {
+  // 6032 digits lost at impact 8624 (0.696 a digit per impact): R_max = 10^4 impacts need about
+  // 7000, so the next rung asks 1.15 times that rate over 10002 impacts, not twice 6032.
+  proven_return failed;
+  failed.digits = 6032;
+  failed.impacts = 8624;
+  const int next = next_rung_digits(failed, 10000);
+  EXPECT_LT(next, 2 * failed.digits);
+  EXPECT_GE(next, 30 + static_cast<int>(1.15 * (6032 - 30) / 8624.0 * 10002));
+  // Early in a long transient the rate says more than twice: then twice, the ladder's step.
+  failed.digits = 100;
+  failed.impacts = 100;
+  EXPECT_EQ(next_rung_digits(failed, 10000), 200);
+  // A run that went (nearly) the whole way: a quarter more at least.
+  failed.digits = 8000;
+  failed.impacts = 10002;
+  EXPECT_EQ(next_rung_digits(failed, 10000), 10000);
+  failed.impacts = 0;
+  EXPECT_EQ(next_rung_digits(failed, 10000), 16000);
+}
+
+TEST(ProvenReturnNumber, ANoReturnInDoubleStartsWithDigitsForAllOfRMax) {
+  // Provenance: return-number --kappa 1.25:2:2000 --precision double: no return at grid point 10
+  // (and a true no-return, proven at about 8000 digits).
+  const decimal_parameter no_return{"1.25", "2", 10, 2000};
+  EXPECT_EQ(estimated_start_digits(no_return, r08, 10000), 30 + 7502);
+  // A return in double at R starts at 0.6 digits per impact of it: R = 43 at kappa = 1.4.
+  EXPECT_EQ(estimated_start_digits(value("1.4"), r08, 10000), 30 + 26);
+}
+
 TEST(DecimalParameter, GridPointsAreEnclosedFromTheDecimals) {
   const std::vector<decimal_parameter> g = decimal_grid("1.25", "2", 4);
   ASSERT_EQ(g.size(), 4U);

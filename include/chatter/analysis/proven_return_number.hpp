@@ -10,8 +10,11 @@
 //
 // The ladder. A chaotic transient loses a roughly constant number of digits per impact, so the
 // digits a run needs grow with R, which is unknown. The first rung is estimated from a double
-// run (its R, right or not, is the scale of the transient); each undecided run doubles the
-// digits, up to a ceiling, so the runs below the deciding one cost less than it does.
+// run (its R, right or not, is the scale of the transient); where the double run does not
+// return, at 0.75 digits per impact over R_max impacts (what balls lose on long transients).
+// Each undecided run doubles the digits, up to a ceiling, so the runs below the deciding one
+// cost less than it does; but never beyond what the failed run's rate of loss says R_max
+// impacts need, with a margin (a no-return must go all the way).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,8 +60,13 @@ struct precision_ladder {
   int start_digits = 0;    // 0: estimated from a double run
 };
 
-// The first rung for this kappa: 30 digits plus 0.6 per impact of the double run's transient.
+// The first rung for this kappa: 30 digits plus 0.6 per impact of the double run's R, or 0.75
+// per impact of R_max where it does not return.
 int estimated_start_digits(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return);
+
+// The rung after an undecided run: twice its digits, or fewer where its loss per impact says
+// that fewer carry R_max impacts (1.15 times that loss), but at least a quarter more.
+int next_rung_digits(const proven_return& failed, std::int64_t max_return);
 
 proven_return proven_return_number(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return,
                                    const precision_ladder& ladder);

@@ -146,6 +146,7 @@ template <real_number Real>
 Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, const Real& b, const Real& gap_b,
                    const Real& velocity_b) {
   auto point = [](const Real& v) { return point_estimate(v); };
+  const precision_scope<Real> guess_only(is_enclosure_v<Real> ? 20U : 0U);  // 0: unchanged
   const Real h = point(b - a);
   // p(t) = gap_a + t (h velocity_a) + t^2 c2 + t^3 c3 on t in [0, 1].
   const Real m0 = point(h * velocity_a);
@@ -195,10 +196,12 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   {
     using std::sqrt;
     const Real p = v0 - f.constants().kappa_over_pi;
-    const Real disc = p * p - 8 * f.constants().kappa_over_two_pi_sq;
-    if (p > Real(8) && disc > Real(0)) {
-      far_lo = (p - sqrt(disc)) / 2;
-      far_hi = (p + sqrt(disc)) / 2;
+    if (p > Real(8)) {
+      const Real disc = p * p - 8 * f.constants().kappa_over_two_pi_sq;
+      if (disc > Real(0)) {
+        far_lo = (p - sqrt(disc)) / 2;
+        far_hi = (p + sqrt(disc)) / 2;
+      }
     }
   }
   // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
@@ -241,7 +244,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
         if (fb.velocity > Real(0)) {
           // Interior minimum. The tangents at a and b meet above zero: no root.
           const Real x_t = (fb.gap - gap_a + velocity_a * a - fb.velocity * b) / (velocity_a - fb.velocity);
-          const Real resolution = tolerance<Real>::gap_resolution(f.gap_scale(b));
+          const Real resolution = tolerance<Real>::gap_resolution([&] { return f.gap_scale(b); });
           const Real tangent_floor = gap_a + velocity_a * (x_t - a);
           if (!certainly_greater(tangent_floor, resolution)) {
             Real min_lo = a;

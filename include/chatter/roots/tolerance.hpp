@@ -4,6 +4,7 @@
 // 2^-bits of the root itself.
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 
 #include "chatter/real.hpp"
 
@@ -34,6 +35,12 @@ class tolerance {
   static Real gap_resolution(const Real& gap_scale) {
     if constexpr (is_enclosure_v<Real>) return Real(0);
     return 16 * epsilon<Real>() * gap_scale;
+  }
+  // The same with the scale computed only where it counts (not on enclosures).
+  template <std::invocable GapScale>
+  static Real gap_resolution(GapScale&& gap_scale) {
+    if constexpr (is_enclosure_v<Real>) return Real(0);
+    return gap_resolution(Real(gap_scale()));
   }
 
  private:
