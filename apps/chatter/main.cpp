@@ -3,7 +3,10 @@
 // 0 success, 2 bad input (one 'error:' line on standard error), 3 internal error.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <string>
 
 #include "chatter/error.hpp"
 #include "bifurcation_command.hpp"
@@ -68,7 +71,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("icr")) run_icr(icr, std::cin, std::cout);
     if (app.got_subcommand("return-number")) run_return_number(return_number, std::cout, *return_number_app);
     if (app.got_subcommand("threshold")) run_threshold(threshold, std::cout, *threshold_app);
+    // Output that did not reach its file is a failed run, not a silent success.
     std::cout.flush();
+    if (!std::cout) throw chatter::error(std::string("writing standard output failed: ") + std::strerror(errno));
     return 0;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
