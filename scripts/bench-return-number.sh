@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Point 8 of issue 5: the paper's Fig. 12 sweep with the two-precision reliability on
-# (2000 kappa values in [1.25, 2], r = 0.8, R_max = 10000, double checked against quad; target
-# under 20 s on 2 cores), and kappa_hat(0.8) to 12 digits in quad (target under 1 s).
+# The paper's Fig. 12 sweep with the two-precision reliability on (2000 kappa values in [1.25, 2],
+# r = 0.8, R_max = 10000, double checked against quad; target under 20 s on 2 cores),
+# kappa_hat(0.8) to 12 digits in quad (target under 1 s), and on balls one return number near
+# R = 3800 (target under 30 s on one core) and kappa_hat(0.8) enclosed to 31 digits.
 # Wall time, CPU time and memory from /usr/bin/time -v. Needs a Release build (./run or ./test).
+# The proven sweep over all 2000 kappa is scripts/fig12-proven.sh.
 # Run: scripts/bench-return-number.sh [THREADS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,4 +31,10 @@ measure "Fig. 12 sweep (2000 kappa, double,quad)" \
 measure "kappa_hat(0.8), 12 digits, quad" "$chatter" threshold --r 0.8 --digits 12
 echo "  result: $(tail -1 "$tmp/out")"
 measure "kappa_hat(0.8), all quad digits" "$chatter" threshold --r 0.8
+echo "  result: $(tail -1 "$tmp/out")"
+# The decimal of grid point 1774 of 1.25:2:2000: R = 3755 (period 5398) after 3963 impacts.
+measure "one proven return number near R = 3800, one core" \
+  "$chatter" return-number --r 0.8 --kappa 1.9155827913956978 --max-impacts 10000 --precision auto --threads 1
+echo "  result: $(tail -1 "$tmp/out")"
+measure "kappa_hat(0.8) enclosed on balls, 31 digits" "$chatter" threshold --r 0.8 --precision auto --digits 31
 echo "  result: $(tail -1 "$tmp/out")"

@@ -26,6 +26,7 @@ chatter_test(io_tests io/real_text_test.cpp)
 
 add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:chatter_cli>)
 add_test(NAME cli.write_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_error_test.sh $<TARGET_FILE:chatter_cli>)
+add_test(NAME cli.interrupts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh $<TARGET_FILE:chatter_cli>)
 add_test(NAME consumer.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 add_subdirectory(siconos)

@@ -6,6 +6,7 @@ add_executable(chatter_cli
   curve_output.cpp
   discontinuity_command.cpp
   icr_command.cpp
+  interrupt_cleanup.cpp
   lambda_command.cpp
   manifold_command.cpp
   map_command.cpp

@@ -12,6 +12,7 @@
 #include "bifurcation_command.hpp"
 #include "discontinuity_command.hpp"
 #include "icr_command.hpp"
+#include "interrupt_cleanup.hpp"
 #include "lambda_command.hpp"
 #include "manifold_command.hpp"
 #include "map_command.hpp"
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
   CLI::App* threshold_app = app.add_subcommand("threshold", "The threshold kappa_hat(r) and its curve");
   setup_threshold(*threshold_app, threshold);
 
+  install_interrupt_cleanup();
   try {
     app.parse(argc, argv);
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);

@@ -20,6 +20,7 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   const auto dot = path_.find_last_of('.');
   const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
   temporary_ = has_extension ? path_.substr(0, dot) + tag + path_.substr(dot) : path_ + tag;
+  on_signal_ = std::make_unique<interrupt_cleanup>(temporary_.c_str());
   out_.open(temporary_, std::ios::out | std::ios::trunc);
   if (!out_) throw error("cannot write '" + path_ + "': " + std::strerror(errno));
 }
@@ -29,6 +30,7 @@ output_file::~output_file() {
     out_.close();
     std::error_code ignored;
     std::filesystem::remove(temporary_, ignored);
+    on_signal_.reset();
   }
 }
 
@@ -37,6 +39,7 @@ void output_file::commit() {
   if (!out_) throw error("writing '" + path_ + "' failed");
   std::filesystem::rename(temporary_, path_);
   committed_ = true;
+  on_signal_.reset();
 }
 
 std::unique_ptr<output_file> open_output(const std::string& path) {

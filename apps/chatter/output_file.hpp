@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "interrupt_cleanup.hpp"
+
 namespace chatter::plot {
 class figure;
 }
@@ -28,6 +30,7 @@ class output_file {
  private:
   std::string path_;
   std::string temporary_;
+  std::unique_ptr<interrupt_cleanup> on_signal_;  // removes the temporary if a signal stops the run
   std::ofstream out_;
   bool committed_ = false;
 };
