@@ -32,9 +32,9 @@ measure "kappa_hat(0.8), 12 digits, quad" "$chatter" threshold --r 0.8 --digits 
 echo "  result: $(tail -1 "$tmp/out")"
 measure "kappa_hat(0.8), all quad digits" "$chatter" threshold --r 0.8
 echo "  result: $(tail -1 "$tmp/out")"
-# The decimal of grid point 1774 of 1.25:2:2000: R = 3755 (period 5398) after 3963 impacts.
+# kappa = 1.983 (a point of the exact grid 1.9:2:101): R = 3920, period 6312, 4128 impacts.
 measure "one proven return number near R = 3800, one core" \
-  "$chatter" return-number --r 0.8 --kappa 1.9155827913956978 --max-impacts 10000 --precision auto --threads 1
+  "$chatter" return-number --r 0.8 --kappa 1.983 --max-impacts 10000 --precision auto --threads 1
 echo "  result: $(tail -1 "$tmp/out")"
 measure "kappa_hat(0.8) enclosed on balls, 31 digits" "$chatter" threshold --r 0.8 --precision auto --digits 31
 echo "  result: $(tail -1 "$tmp/out")"
