@@ -19,7 +19,7 @@ namespace chatter::cli {
 
 void setup_return_number(CLI::App& app, return_number_options& o) {
   app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--kappa", o.kappa, "One kappa (> 1) or a grid A:B:N of them")->required();
+  app.add_option("--kappa", o.kappa, "One kappa (> 1) or a grid A:B:N of them (N at most 1e6)")->required();
   app.add_option("--max-impacts", o.max_impacts, "R_max: larger return numbers count as no return (0 to 1e9)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}))
       ->capture_default_str();
@@ -102,6 +102,10 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
   }
   if (!(grid.first > Low(1))) {
     throw error("--kappa '" + o.kappa + "': every kappa must be > 1 (the return number needs a detachment phase)");
+  }
+  if (grid.n > max_decimal_grid) {
+    throw error("--kappa '" + o.kappa + "': at most " + std::to_string(max_decimal_grid) +
+                " values (each an orbit of up to R_max impacts, kept until the end)");
   }
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);

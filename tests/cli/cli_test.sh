@@ -46,6 +46,8 @@ expect_error "orbit n = 0" "" orbit --kappa 1.1 --r 0.8 -n 0
 expect_error "orbit n not a number" "" orbit --kappa 1.1 --r 0.8 -n many
 expect_error "orbit bad tau" "" orbit --kappa 1.1 --r 0.8 --tau 1e999 -n 3
 expect_error "quad range" "0,1e99999\n" map --kappa 1.1 --r 0.8 --precision quad
+expect_error "grid N beyond 1e9" "" return-number --r 0.8 --kappa 1.1:2:9999999999
+expect_error "return-number grid beyond its limit" "" return-number --r 0.8 --kappa 1.1:2:1000001
 
 # The error line names the value and the rule.
 printf '0,1\n0.5,-2\n' | "$chatter" map --kappa 1.1 --r 0.8 2>"$tmp/err" >/dev/null

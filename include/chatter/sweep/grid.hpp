@@ -38,8 +38,9 @@ linear_grid<Real> parse_grid(std::string_view text) {
   const std::string_view count = text.substr(c2 + 1);
   std::int64_t n = 0;
   for (char ch : count) {
-    if (ch < '0' || ch > '9' || n > 1000000000) throw error("'" + t + "': N must be a whole number from 1 to 1e9");
+    if (ch < '0' || ch > '9') throw error("'" + t + "': N must be a whole number from 1 to 1e9");
     n = 10 * n + (ch - '0');
+    if (n > 1000000000) throw error("'" + t + "': N must be a whole number from 1 to 1e9");
   }
   if (count.empty() || n < 1) throw error("'" + t + "': N must be a whole number from 1 to 1e9");
   if (n == 1 && !(a == b)) throw error("'" + t + "': with N = 1, A and B must be equal");

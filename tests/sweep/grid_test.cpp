@@ -1,0 +1,31 @@
+// The grid parser A:B:N: its count rule holds at the boundary, whatever the number of digits.
+#include <gtest/gtest.h>
+
+#include "chatter/error.hpp"
+#include "chatter/sweep/grid.hpp"
+
+namespace chatter {
+namespace {
+
+TEST(ParseGrid, CountsUpToOneBillion) {
+  EXPECT_EQ(parse_grid<double>("1:2:1000000000").n, 1000000000);
+  EXPECT_EQ(parse_grid<double>("1:2:0001000").n, 1000);  // leading zeros are digits
+}
+
+TEST(ParseGrid, RejectsCountsBeyondOneBillionAndMalformedOnes) {
+  for (const char* bad : {"1:2:1000000001", "1:2:9999999999", "1:2:99999999999999999999", "1:2:0", "1:2:",
+                          "1:2:+5", "1:2:0x10", "1:2: 5", "1:2:5 ", "1:2:1e3"}) {
+    EXPECT_THROW(parse_grid<double>(bad), error) << bad;
+  }
+}
+
+TEST(ParseGrid, TheRangeRunsUpwardsAndOnePointIsOneValue) {
+  EXPECT_THROW(parse_grid<double>("2:1:5"), error);
+  EXPECT_THROW(parse_grid<double>("1:2:1"), error);
+  const linear_grid<double> one = parse_grid<double>("1.5:1.5:1");
+  EXPECT_EQ(one.n, 1);
+  EXPECT_EQ(one[0], 1.5);
+}
+
+}  // namespace
+}  // namespace chatter
