@@ -2,13 +2,7 @@
 # The command-line contract: outputs, and the bad-input rule (one 'error:' line
 # on standard error, exit status 2, nothing on standard output).
 set -u
-chatter=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); }
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+. "$(dirname "$0")/harness.sh" "$1"
 
 # expect_error "description" "stdin" args...
 expect_error() {
@@ -310,5 +304,4 @@ echo "$o" | grep -q "impacts=100 .* proven=1" && pass || fail "orbit auto summar
 # --help works and exits 0.
 "$chatter" map --help >/dev/null && pass || fail "map --help"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -4,12 +4,7 @@
 # that was already there keeps its content.
 set -u
 set -m  # background jobs get their own process group, with SIGINT not ignored
-chatter=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-fail() { echo "FAIL: $*"; failed=$((failed + 1)); }
+. "$(dirname "$0")/harness.sh" "$1"
 
 for signal in INT TERM HUP; do
   dir="$tmp/$signal"
@@ -26,12 +21,11 @@ for signal in INT TERM HUP; do
   rc=$?
   waited=$(( ($(date +%s%N) - start) / 1000000 ))
   expected=$((128 + $(kill -l "$signal")))
-  [ "$rc" -eq "$expected" ] && passed=$((passed + 1)) || fail "SIG$signal: exit $rc, expected $expected"
-  [ "$waited" -lt 1000 ] && passed=$((passed + 1)) || fail "SIG$signal: stopped after $waited ms"
+  [ "$rc" -eq "$expected" ] && pass || fail "SIG$signal: exit $rc, expected $expected"
+  [ "$waited" -lt 1000 ] && pass || fail "SIG$signal: stopped after $waited ms"
   leftovers=$(cd "$dir" && ls | grep -v '^err$' | grep -v '^kept.csv$')
-  [ -z "$leftovers" ] && passed=$((passed + 1)) || fail "SIG$signal: left $leftovers"
-  [ "$(cat "$dir/kept.csv")" = precious ] && passed=$((passed + 1)) || fail "SIG$signal: the existing file changed"
+  [ -z "$leftovers" ] && pass || fail "SIG$signal: left $leftovers"
+  [ "$(cat "$dir/kept.csv")" = precious ] && pass || fail "SIG$signal: the existing file changed"
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -3,11 +3,7 @@
 # to standard output, pointed at a full device (/dev/full), exits 2, and its standard error ends
 # in the one 'error:' line, which says what failed (a summary line may come before it).
 set -u
-chatter=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
+. "$(dirname "$0")/harness.sh" "$1"
 
 # full "description" "stdin" args...
 full() {
@@ -16,13 +12,11 @@ full() {
   printf '%b' "$input" | "$chatter" "$@" >/dev/full 2>"$tmp/err"
   local rc=$?
   if [ "$rc" -ne 2 ]; then
-    echo "FAIL: $what: exit $rc on a full standard output, expected 2"
-    failed=$((failed + 1))
+    fail "$what: exit $rc on a full standard output, expected 2"
   elif [ "$(grep -c '^error: ' "$tmp/err")" -ne 1 ] || ! tail -1 "$tmp/err" | grep -q '^error: .*standard output'; then
-    echo "FAIL: $what: stderr does not end in one error line naming standard output: $(cat "$tmp/err")"
-    failed=$((failed + 1))
+    fail "$what: stderr does not end in one error line naming standard output: $(cat "$tmp/err")"
   else
-    passed=$((passed + 1))
+    pass
   fi
 }
 
@@ -40,5 +34,4 @@ full "threshold" "" threshold --r 0.8 --digits 12
 full "return-number" "" return-number --r 0.8 --kappa 1.4 --precision double,quad
 full "return-number, proven" "" return-number --r 0.8 --kappa 1.4 --precision auto
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
