@@ -40,7 +40,8 @@ add_library(chatter
   src/analysis/proven_return_number.cpp
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
-  src/io/real_text.cpp)
+  src/io/real_text.cpp
+  src/io/state_text.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -22,7 +22,7 @@ chatter_test(analysis_return_tests analysis_return_number_test.cpp analysis_thre
              analysis/proven_return_number_test.cpp analysis/proven_threshold_test.cpp
              analysis/proven_orbit_test.cpp)
 target_link_libraries(analysis_return_tests PRIVATE Threads::Threads)
-chatter_test(io_tests io/real_text_test.cpp)
+chatter_test(io_tests io/real_text_test.cpp io/state_text_test.cpp)
 chatter_test(sweep_tests sweep/grid_test.cpp)
 
 add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:chatter_cli>)

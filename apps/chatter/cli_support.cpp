@@ -1,6 +1,5 @@
 #include "cli_support.hpp"
 
-#include <istream>
 
 namespace chatter::cli {
 
@@ -47,22 +46,5 @@ std::vector<decimal_parameter> parse_decimal_values(std::string_view option, con
 
 bool valid_r_enclosure(const ball& r) { return parameters<ball>::valid_r(r); }
 bool lifts_off_enclosure(const ball& kappa) { return kappa > ball(1); }
-
-std::vector<std::string> read_lines(std::istream& in) {
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(std::move(line));
-  }
-  return lines;
-}
-
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t");
-  return s.substr(first, last - first + 1);
-}
 
 }  // namespace chatter::cli

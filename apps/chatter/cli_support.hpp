@@ -10,6 +10,7 @@
 
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/chatter.hpp"
+#include "chatter/io/state_text.hpp"
 #include "chatter/sweep/grid.hpp"
 
 namespace chatter::cli {
@@ -93,32 +94,5 @@ std::vector<decimal_parameter> parse_decimal_values(std::string_view option, con
                                                     bool (*valid)(const ball&), const char* rule);
 bool valid_r_enclosure(const ball& r);    // 0 < r < 1
 bool lifts_off_enclosure(const ball& kappa);  // kappa > 1
-
-// Standard input split into lines, '\r' removed.
-std::vector<std::string> read_lines(std::istream& in);
-
-// Trims spaces and tabs at both ends.
-std::string_view trim(std::string_view s);
-
-// States 'tau,w' one per line (an optional header 'tau,w' first); errors name the line.
-template <real_number Real>
-std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lines) {
-  std::vector<impact_state<Real>> states;
-  states.reserve(lines.size());
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string_view line = trim(lines[i]);
-    if (line.empty()) continue;
-    if (states.empty() && line == "tau,w") continue;
-    const std::string where = "line " + std::to_string(i + 1);
-    const auto comma = line.find(',');
-    if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos) {
-      throw error(where + ": '" + std::string(line) + "' is not of the form tau,w");
-    }
-    const std::string_view tau_text = trim(line.substr(0, comma));
-    const std::string_view w_text = trim(line.substr(comma + 1));
-    states.push_back({parse_option<Real>(where + ": tau", tau_text), parse_velocity<Real>(where + ": w", w_text)});
-  }
-  return states;
-}
 
 }  // namespace chatter::cli

@@ -5,6 +5,7 @@
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/io/real_text.hpp"
+#include "chatter/io/state_text.hpp"
 #include "chatter/iterate.hpp"
 #include "chatter/model/departure.hpp"
 #include "chatter/model/flight.hpp"
