@@ -1,8 +1,17 @@
 find_package(CLI11 CONFIG REQUIRED)
+# The version and git commit, regenerated at every build (cmake/write_build_info.cmake).
+set(build_info_cpp ${CMAKE_CURRENT_BINARY_DIR}/build_info_generated.cpp)
+add_custom_target(chatter_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${build_info_cpp} -DVERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${build_info_cpp}
+  COMMENT "" VERBATIM)
 add_executable(chatter_cli
   main.cpp
+  build_info.cpp
+  ${build_info_cpp}
   bifurcation_command.cpp
-  cli_support.cpp
+  options.cpp
   curve_output.cpp
   discontinuity_command.cpp
   icr_command.cpp
@@ -17,6 +26,8 @@ add_executable(chatter_cli
   output_file.cpp
   simulate_command.cpp)
 set_target_properties(chatter_cli PROPERTIES OUTPUT_NAME chatter)
+target_include_directories(chatter_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(chatter_cli chatter_build_info)
 find_package(Threads REQUIRED)
 target_link_libraries(chatter_cli PRIVATE chatter::chatter chatter::plot chatter::hdf5 CLI11::CLI11 fmt::fmt Threads::Threads chatter_warnings)
 install(TARGETS chatter_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

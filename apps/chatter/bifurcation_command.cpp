@@ -8,58 +8,61 @@
 #include "chatter/analysis/brute_force.hpp"
 #include "chatter/io/diagram_hdf5.hpp"
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
+#include "build_info.hpp"
 #include "progress.hpp"
 
 namespace chatter::cli {
 
 void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
-  app.add_option("--kappa", o.kappa, "Grid A:B:N of N values of kappa from A to B")->required();
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--transient", o.transient, "Impacts discarded first (>= 0)")
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000000}))
+  add_kappa(app, o.kappa, "Grid A:B:N of N values of kappa (>= 0) from A to B")->required();
+  add_r(app, o.r)->required();
+  add_count(app, "--transient", o.transient, 0, 1000000000000, "Impacts discarded first (0 to 1e12)")->capture_default_str();
+  add_count(app, "--record", o.record, 1, 1000000000, "Impacts recorded after the transient (1 to 1e9)")->capture_default_str();
+  add_count(app, "--ics", o.ics, 1, 1000000000,
+            "Initial conditions per kappa (1 to 1e9): tau0 in [0, 1), w0 in [0, 5), from --seed")
       ->capture_default_str();
-  app.add_option("--record", o.record, "Impacts recorded after the transient (>= 1)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
+  add_zeno(app, o.zeno, "Accumulation points: resolve, stall (the paper's pure map) or underflow");
+  add_precision(app, o.precision);
+  add_threads(app, o.threads);
+  add_count(app, "--seed", o.seed, 0, std::numeric_limits<std::int64_t>::max(),
+            "Seed of the initial conditions (a whole number >= 0)")
       ->capture_default_str();
-  app.add_option("--ics", o.ics, "Initial conditions per kappa (>= 1): tau0 in [0, 1), w0 in [0, 5), from --seed")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
-      ->capture_default_str();
-  app.add_option("--zeno", o.zeno, "Accumulation points: resolve, stall (the paper's pure map) or underflow")
-      ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
-      ->capture_default_str();
-  add_precision_option(app, o.precision);
-  app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it")
-      ->check(CLI::Range(0, 1024));
-  app.add_option("--seed", o.seed, "Seed of the initial conditions (a whole number >= 0)")
-      ->check(CLI::Range(0.0, 1.8e19))
-      ->capture_default_str();
-  app.add_option("--out", o.out, "Write the diagram here: CSV, or HDF5 if the name ends in .h5 (large runs)");
-  app.add_option("--plot", o.plot, "Draw the diagram (flight time against kappa) as PNG or SVG");
+  add_output(app, "--out", o.out, "Write the diagram here: CSV, or HDF5 if the name ends in .h5 (large runs)");
+  add_figure(app, o.plot, "Draw the diagram (flight time against kappa) as PNG or SVG");
   app.footer(
       "Writes CSV 'kappa,ic,n,flight_time,phase,w,event': for each kappa and initial condition the recorded\n"
       "impacts n = 1..record after the transient (phase = tau mod 1). An orbit that ends early (stuck under\n"
-      "--zeno stall, or resting) repeats its last state with flight time 0.");
+      "--zeno stall, or resting) repeats its last state with flight time 0.\n"
+      "Limits, checked before any work: kappa points x ics x record at most 2e8 (memory), and\n"
+      "kappa points x ics x (transient + record) at most 1e11 impacts (about an hour on two cores).");
 }
 
 void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
-  with_precision(o.precision, [&]<class Real>() {
-    brute_force_settings<Real> s{parse_option_grid<Real>(o.kappa), parse_r<Real>(o.r)};
-    if (!parameters<Real>::valid_kappa(s.kappa.first)) {
-      throw error("--kappa '" + o.kappa + "': " + parameters<Real>::kappa_rule);
-    }
+  with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
+    if (o.kappa.find(':') == std::string::npos) throw error("--kappa '" + o.kappa + "': a grid A:B:N is needed here");
+    brute_force_settings<Real> s{parse_value_or_grid<Real>("--kappa", o.kappa, parameters<Real>::valid_kappa,
+                                                           parameters<Real>::kappa_rule, max_grid_points),
+                                 parse_r<Real>(o.r)};
     s.transient = o.transient;
     s.record = o.record;
     s.initial_conditions = o.ics;
     s.zeno = zeno_policy_named(o.zeno);
-    s.seed = o.seed;
+    s.seed = static_cast<std::uint64_t>(o.seed);
     const double points = static_cast<double>(s.kappa.n) * static_cast<double>(s.initial_conditions) *
                           static_cast<double>(s.record);
     if (points > 2e8) {
       throw error(fmt::format("{} kappa x {} initial conditions x {} records = {:.3g} points: more than the limit "
                               "of 2e8 (about 10 GB in memory)",
                               s.kappa.n, s.initial_conditions, s.record, points));
+    }
+    const double impacts = static_cast<double>(s.kappa.n) * static_cast<double>(s.initial_conditions) *
+                           (static_cast<double>(s.transient) + static_cast<double>(s.record));
+    if (impacts > max_impacts_total) {
+      throw error(fmt::format("{} kappa x {} initial conditions x ({} + {}) impacts = {:.3g} impacts: more than the "
+                              "limit of {:.0e} (hours of work; split the grid)",
+                              s.kappa.n, s.initial_conditions, s.transient, s.record, impacts, max_impacts_total));
     }
     const bool hdf5 = o.out.size() > 3 && o.out.compare(o.out.size() - 3, 3, ".h5") == 0;
     std::unique_ptr<output_file> file = open_output(o.out);
@@ -76,7 +79,9 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
         h.w.push_back(static_cast<double>(p.w));
         h.event.push_back(static_cast<std::int8_t>(p.what));
       }
-      h.attributes = {{"r", o.r},
+      h.attributes = {{"chatter_version", version_line()},
+                      {"command_line", invocation()},
+                      {"r", o.r},
                       {"kappa_grid", o.kappa},
                       {"transient", std::to_string(s.transient)},
                       {"zeno", o.zeno},

@@ -17,7 +17,7 @@ struct bifurcation_options {
   std::string zeno = "resolve";
   std::string precision = "double";
   int threads = 0;
-  std::uint64_t seed = 1;
+  std::int64_t seed = 1;
   std::string out;
   std::string plot;
 };

@@ -11,28 +11,27 @@
 #include "chatter/analysis/discontinuity_sets.hpp"
 #include "chatter/analysis/invariant_manifold.hpp"
 #include "chatter/sweep/parallel.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_discontinuity(CLI::App& app, discontinuity_options& o) {
-  app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g, > 1")->required();
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--k", o.k, "Largest k: the sets for k = 1..K (1 to 60)")->check(CLI::Range(1, 60))->capture_default_str();
-  app.add_option("--k-f", o.k_f, "Largest k of F^k if it differs from --k (1 to 60)")->check(CLI::Range(1, 60));
-  app.add_option("--sets", o.sets, "Which families: B (P^-k of the zero-velocity line), F (P^k of it), or BF")
-      ->check(CLI::IsMember({"B", "F", "BF"}))
+  add_kappa(app, o.kappa, "Peak table acceleration in units of g, > 1")->required();
+  add_r(app, o.r)->required();
+  add_count(app, "--k", o.k, 1, 60, "Largest k: the sets for k = 1..K (1 to 60)")->capture_default_str();
+  add_count(app, "--k-f", o.k_f, 1, 60, "Largest k of F^k if it differs from --k (1 to 60)");
+  add_choice(app, "--sets", o.sets, {"B", "F", "BF"},
+             "Which families: B (P^-k of the zero-velocity line), F (P^k of it), or BF")
       ->capture_default_str();
-  app.add_option("--manifold-levels", o.manifold_levels,
-                 "Also track the invariant manifold with this many levels (set W in the output; 0: none)")
-      ->check(CLI::Range(0, 400))
+  add_count(app, "--manifold-levels", o.manifold_levels, 0, 400,
+            "Also track the invariant manifold with this many levels (set W in the output; 0: none)")
       ->capture_default_str();
   add_curve_options(app, o.curve, "0.5");
-  add_precision_option(app, o.precision);
-  app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it");
-  app.add_option("--crossings", o.crossings, "Write where each B^j crosses each F^k (the points H) to this CSV file");
-  app.add_option("--plot", o.plot, "Draw the sets in the (tau mod 1, w) plane (PNG or SVG)");
+  add_precision(app, o.precision);
+  add_threads(app, o.threads);
+  add_output(app, "--crossings", o.crossings, "Write where each B^j crosses each F^k (the points H) to this CSV file");
+  add_figure(app, o.plot, "Draw the sets in the (tau mod 1, w) plane (PNG or SVG)");
   app.footer(
       "Writes 'set,k,branch,s,tau,phase,w': for each set (B, F, and W for the manifold) and k, the tracked points in\n"
       "order of the seed parameter s (the phase tau in (tau_D, tau_A) of the zero-velocity point, or the manifold's\n"
@@ -41,7 +40,7 @@ void setup_discontinuity(CLI::App& app, discontinuity_options& o) {
 }
 
 void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
-  with_precision(o.precision, [&]<class Real>() {
+  with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
     if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the sets need a lift-off phase, kappa > 1");
     const curve_setup setup = parse_curve_options(o.curve);

@@ -9,30 +9,30 @@
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/chattering_region_border.hpp"
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
 
 namespace chatter::cli {
 
 void setup_icr(CLI::App& app, icr_options& o) {
-  app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g (>= kappa_hat for the region to exist)")
+  add_kappa(app, o.kappa, "Peak table acceleration in units of g (>= kappa_hat for the region to exist)")
       ->required();
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--levels", o.levels,
+  add_r(app, o.r)->required();
+  add_count(app, "--levels", o.levels, 1, 5000,
                  "Backward iterates of the manifold to search for its return to w = 0 (1 to 5000; default: enough for r, "
-                 "208 at r = 0.8)")
-      ->check(CLI::Range(1, 5000));
-  app.add_flag("--test", o.test, "Read states 'tau,w' from stdin and tell for each whether it lies in the region");
-  app.add_option("--preimages", o.preimages,
-                 "Write the entry index (0: in the region, j: in its j-th pre-image) on a grid of states, up to this j")
-      ->check(CLI::Range(0, 20));
-  app.add_option("--grid", o.grid, "Cells NXxNY of --preimages: one period of phase from tau_C, w in (0, --w-max]")
-      ->capture_default_str();
-  app.add_option("--w-max", o.w_max, "Top of the grid and of the figure")->capture_default_str();
-  add_precision_option(app, o.precision);
-  app.add_option("--threads", o.threads, "Threads for --preimages (default: all cores); the result does not depend on it");
-  app.add_option("--plot", o.plot, "Draw the region's border (and with --preimages the grid, coloured by index)");
+                 "208 at r = 0.8)");
+  CLI::Option* test = app.add_flag("--test", o.test, "Read states 'tau,w' from stdin and tell for each whether it lies in the region");
+  CLI::Option* preimages = add_count(app, "--preimages", o.preimages, 0, 20,
+                 "Write the entry index (0: in the region, j: in its j-th pre-image) on a grid of states, up to this j (0 to 20)")
+      ->excludes(test);
+  add_text(app, "--grid", o.grid, "Cells NXxNY of --preimages: one period of phase from tau_C, w in (0, --w-max]")
+      ->capture_default_str()
+      ->needs(preimages);
+  add_text(app, "--w-max", o.w_max, "Top of the grid and of the figure")->capture_default_str();
+  add_precision(app, o.precision);
+  add_threads(app, o.threads, "--preimages")->needs(preimages);
+  add_figure(app, o.plot, "Draw the region's border (and with --preimages the grid, coloured by index)");
   app.footer(
       "The region: states between the zero-velocity line and the arc of the invariant manifold from (tau_D, 0) back to\n"
       "its first return to w = 0 at (tau_C, 0); it exists for kappa >= kappa_hat. Writes its border 'tau,phase,w'\n"
@@ -46,13 +46,7 @@ namespace {
 
 std::pair<int, int> parse_cells(const std::string& text) {
   const auto x = text.find('x');
-  auto whole = [&](const std::string& part) {
-    const double v = parse_option<double>("--grid", part);
-    if (!(v >= 1 && v <= 4000) || v != std::floor(v)) {
-      throw error("--grid '" + text + "': each count must be a whole number from 1 to 4000");
-    }
-    return static_cast<int>(v);
-  };
+  auto whole = [&](const std::string& part) { return static_cast<int>(parse_whole("--grid", part, 1, 4000)); };
   if (x == std::string::npos) throw error("--grid '" + text + "': expected NXxNY, for example 480x240");
   return {whole(text.substr(0, x)), whole(text.substr(x + 1))};
 }
@@ -60,10 +54,9 @@ std::pair<int, int> parse_cells(const std::string& text) {
 }  // namespace
 
 void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
-  with_precision(o.precision, [&]<class Real>() {
+  with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
     if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the region needs a detachment phase, kappa > 1");
-    if (o.test && o.preimages >= 0) throw error("--test and --preimages: choose one");
     const double w_max = parse_option<double>("--w-max", o.w_max);
     if (!(w_max > 0)) throw error("--w-max '" + o.w_max + "': must be > 0");
     const auto [nx, ny] = parse_cells(o.grid);

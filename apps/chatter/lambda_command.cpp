@@ -7,17 +7,17 @@
 
 #include "chatter/analysis/lambda_map.hpp"
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_lambda(CLI::App& app, lambda_options& o) {
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--kappa", o.kappa, "Also give the invariant parabola at this kappa (> 1)");
-  app.add_option("--table", o.table, "Write f(lambda) at N points of (0, 2/3) instead (1 to 1e6)")
-      ->check(CLI::Range(1, 1000000));
-  app.add_option("--plot", o.plot, "Draw f(lambda) against the diagonal (PNG or SVG)");
+  add_r(app, o.r)->required();
+  CLI::Option* kappa = add_kappa(app, o.kappa, "Also give the invariant parabola at this kappa (> 1)");
+  add_count(app, "--table", o.table, 1, 1000000, "Write f(lambda) at N points of (0, 2/3) instead (1 to 1e6)")
+      ->excludes(kappa);
+  add_figure(app, o.plot, "Draw f(lambda) against the diagonal (PNG or SVG)");
   app.footer(
       "Writes 'r,lambda_inf,theta_inf' (with --kappa also 'kappa,tau_d,coefficient': the invariant parabola is\n"
       "w = coefficient * lambda_inf * (tau_d - tau)^2), or with --table N the rows 'lambda,f,theta'.\n"

@@ -10,6 +10,7 @@
 
 #include "chatter/error.hpp"
 #include "bifurcation_command.hpp"
+#include "build_info.hpp"
 #include "discontinuity_command.hpp"
 #include "icr_command.hpp"
 #include "interrupt_cleanup.hpp"
@@ -22,11 +23,71 @@
 #include "simulate_command.hpp"
 #include "threshold_command.hpp"
 
+namespace {
+
+// A first argument that is neither an option nor a subcommand is named, with the choices.
+void reject_unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return;
+  const std::string first = argv[1];
+  if (first == "-h" || first == "--help" || first == "--help-all" || first == "--version") return;
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == argv[1]) return;
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  if (first[0] == '-') throw chatter::error("'" + first + "' is not an option of chatter; give a subcommand first: " + names);
+  throw chatter::error("'" + first + "' is not a subcommand; give one of " + names);
+}
+
+// Arguments no option of the subcommand takes, quoted, with where to look.
+std::string unexpected_arguments(const CLI::App& app) {
+  std::string where = "chatter";
+  std::vector<std::string> extras = app.remaining();
+  for (const CLI::App* sub : app.get_subcommands()) {
+    where += " " + sub->get_name();
+    for (const std::string& a : sub->remaining()) extras.push_back(a);
+  }
+  std::string list;
+  for (const std::string& a : extras) list += (list.empty() ? "'" : ", '") + a + "'";
+  return list + (extras.size() == 1 ? " is" : " are") + " not an option or value of " + where + " (see " + where +
+         " --help)";
+}
+
+// An error line quotes the values it names; a value of a megabyte is shown by its ends and length.
+std::string shortened(const std::string& message) {
+  constexpr std::size_t longest = 80;
+  std::string out;
+  std::size_t i = 0;
+  while (i < message.size()) {
+    const std::size_t open = message.find('\'', i);
+    const std::size_t close = open == std::string::npos ? open : message.find('\'', open + 1);
+    if (close == std::string::npos) {
+      out += message.substr(i);
+      break;
+    }
+    const std::size_t length = close - open - 1;
+    out += message.substr(i, open + 1 - i);
+    if (length > longest) {
+      out += message.substr(open + 1, 40) + "..." + message.substr(close - 20, 20) + "' (" + std::to_string(length) +
+             " characters";
+      out += ")";
+      i = close + 1;
+      continue;
+    }
+    out += message.substr(open + 1, length + 1);
+    i = close + 1;
+  }
+  return out.size() > 4 * longest + 200 ? out.substr(0, 4 * longest + 200) + "..." : out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace chatter::cli;
   CLI::App app{"chatter: exact nonsmooth dynamics of the harmonically excited bouncing ball"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every subcommand");
+  app.set_version_flag("--version", version_line(), "The version and the git commit this program was built from");
 
   map_options map;
   setup_map(*app.add_subcommand("map", "One step of the impact map P (or P^-1) for states read from stdin"), map);
@@ -48,8 +109,9 @@ int main(int argc, char** argv) {
   icr_options icr;
   setup_icr(*app.add_subcommand("icr", "The invariant chattering region: its border, membership, pre-images"), icr);
   simulate_options simulate;
-  setup_simulate(*app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping"),
-                 simulate);
+  CLI::App* simulate_app =
+      app.add_subcommand("simulate", "The motion in time: event-driven (exact) or Moreau time-stepping");
+  setup_simulate(*simulate_app, simulate);
 
   return_number_options return_number;
   CLI::App* return_number_app =
@@ -60,11 +122,13 @@ int main(int argc, char** argv) {
   setup_threshold(*threshold_app, threshold);
 
   install_interrupt_cleanup();
+  set_invocation(argc, argv);
   try {
+    reject_unknown_subcommand(app, argc, argv);
     app.parse(argc, argv);
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
-    if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout);
+    if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
     if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
@@ -81,14 +145,19 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    std::cerr << "error: " << shortened(unexpected_arguments(app)) << '\n';
+    return 2;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << shortened(e.what()) << '\n';
     return 2;
   } catch (const chatter::error& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    std::cerr << "error: " << shortened(e.what()) << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: internal: " << e.what() << '\n';
+    std::cerr << "error: internal: " << shortened(e.what()) << '\n';
     return 3;
   }
 }

@@ -6,23 +6,22 @@
 #include <memory>
 
 #include "chatter/analysis/invariant_manifold.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_manifold(CLI::App& app, manifold_options& o) {
-  app.add_option("--kappa", o.kappa, "Peak table acceleration in units of g, > 1")->required();
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--levels", o.levels, "Backward iterates of the fundamental domain on the invariant parabola (1 to 400); the curve grows by "
+  add_kappa(app, o.kappa, "Peak table acceleration in units of g, > 1")->required();
+  add_r(app, o.r)->required();
+  add_count(app, "--levels", o.levels, 1, 400, "Backward iterates of the fundamental domain on the invariant parabola (1 to 400); the curve grows by "
                  "1 / (1 - Theta_inf) per level, 1.14 at r = 0.8 but 1.03 at r = 0.95")
-      ->check(CLI::Range(1, 400))
       ->capture_default_str();
-  app.add_option("--seed-distance", o.seed_distance, "Distance tau_D - tau where the fundamental domain starts")
+  add_text(app, "--seed-distance", o.seed_distance, "Distance tau_D - tau where the fundamental domain starts")
       ->capture_default_str();
   add_curve_options(app, o.curve, "1.5");
-  add_precision_option(app, o.precision);
-  app.add_option("--plot", o.plot, "Draw the manifold in the (tau mod 1, w) plane (PNG or SVG)");
+  add_precision(app, o.precision);
+  add_figure(app, o.plot, "Draw the manifold in the (tau mod 1, w) plane (PNG or SVG)");
   app.footer(
       "Writes 'branch,sigma,level,tau,phase,w': the tracked points in order along the curve, split into branches\n"
       "where P^-k is discontinuous (a backward flight grazes) or the curve leaves the view. sigma < 0: the invariant\n"
@@ -31,7 +30,7 @@ void setup_manifold(CLI::App& app, manifold_options& o) {
 }
 
 void run_manifold(const manifold_options& o, std::ostream& out) {
-  with_precision(o.precision, [&]<class Real>() {
+  with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
     if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the manifold from (tau_D, 0) needs kappa > 1");
     const curve_setup setup = parse_curve_options(o.curve);

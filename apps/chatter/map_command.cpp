@@ -7,26 +7,26 @@
 #include <ostream>
 
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_map(CLI::App& app, map_options& o) {
-  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
+  add_kappa(app, o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
+  add_r(app, o.r)->required();
   app.add_flag("--inverse", o.inverse, "Apply the backward map P^-1 instead of P");
-  add_precision_option(app, o.precision);
-  app.add_option("--plot", o.plot, "Draw the states (grey) and their images (blue) in the (tau mod 1, w) plane");
+  add_precision(app, o.precision);
+  add_figure(app, o.plot, "Draw the states (grey) and their images (blue) in the (tau mod 1, w) plane");
   app.footer(
       "Reads states 'tau,w' one per line from standard input (an optional first line 'tau,w' is a header; blank\n"
       "lines are skipped) and writes 'tau,w,tau_next,w_next,event' (with --inverse: tau_prev,w_prev) with the\n"
       "digits that round-trip the precision. Phases are absolute, not reduced mod 1. All input is checked before\n"
-      "anything is written.");
+      "anything is written. Input: at most 1e7 lines of at most 1000 characters.");
 }
 
 void run_map(const map_options& o, std::istream& in, std::ostream& out) {
-  with_precision(o.precision, [&]<class Real>() {
+  with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     const std::vector<impact_state<Real>> states = parse_states<Real>(read_lines(in));

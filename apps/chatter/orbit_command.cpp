@@ -8,29 +8,23 @@
 
 #include "chatter/analysis/proven_orbit.hpp"
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_orbit(CLI::App& app, orbit_options& o) {
-  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--tau", o.tau, "Initial impact phase (absolute)")->capture_default_str();
-  app.add_option("--w", o.w, "Initial post-impact velocity (>= 0)")->capture_default_str();
-  app.add_option("-n,--impacts", o.impacts, "Number of impacts to compute (>= 1)")
-      ->required()
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000000}));
+  add_kappa(app, o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0)")->required();
+  add_r(app, o.r)->required();
+  add_text(app, "--tau", o.tau, "Initial impact phase (absolute)")->capture_default_str();
+  add_text(app, "--w", o.w, "Initial post-impact velocity (>= 0)")->capture_default_str();
+  add_count(app, "-n,--impacts", o.impacts, 1, 1000000000000, "Number of impacts to compute (1 to 1e12)")->required();
   app.add_flag("--inverse", o.inverse, "Iterate the backward map P^-1");
   app.add_flag("--summary", o.summary, "Write one line: impacts computed and the final state");
-  app.add_option("--zeno", o.zeno, "Accumulation points (forward only): resolve, stall or underflow")
-      ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
-      ->capture_default_str();
-  add_precision_option(app, o.precision, true);
-  app.add_option("--max-digits", o.max_digits, "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
-      ->check(CLI::Range(20, 100000))
-      ->capture_default_str();
-  app.add_option("--plot", o.plot, "Draw the impacts in the (tau mod 1, w) plane as PNG or SVG");
+  add_zeno(app, o.zeno, "Accumulation points of the forward map: resolve, stall or underflow");
+  add_precision(app, o.precision, {.proven = true});
+  add_max_digits(app, o.max_digits);
+  add_figure(app, o.plot, "Draw the impacts in the (tau mod 1, w) plane as PNG or SVG");
   app.footer(
       "Writes CSV 'n,tau,w,flight_time,event,tail_impacts', row 0 being the initial state. An accumulation point\n"
       "is one row (event 'accumulation', or 'stuck' with --zeno stall): tau is tau_inf, w = 0, flight_time the\n"
@@ -67,7 +61,7 @@ void run_proven(const orbit_options& o, std::ostream& out) {
     return parse_decimal_values(option, text, false, valid, rule).front();
   };
   proven_orbit_request q;
-  q.kappa = one("--kappa", o.kappa, [](const ball& k) { return parameters<ball>::valid_kappa(k); }, parameters<double>::kappa_rule);
+  q.kappa = one("--kappa", o.kappa, valid_kappa_enclosure, parameters<double>::kappa_rule);
   q.r = one("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
   q.tau = one("--tau", o.tau, [](const ball&) { return true; }, "");
   q.w = one("--w", o.w, [](const ball& w) { return !(w < ball(0)); }, "w must be >= 0");
@@ -113,9 +107,11 @@ void run_proven(const orbit_options& o, std::ostream& out) {
 }  // namespace
 
 void run_orbit(const orbit_options& o, std::ostream& out, const CLI::App& app) {
-  if (o.precision == "auto") return run_proven(o, out);
-  if (app.count("--max-digits") > 0) throw error("--max-digits " + std::to_string(o.max_digits) + ": needs --precision auto");
-  with_precision(o.precision, [&]<class Real>() {
+  const precision_choice precision = parse_precision("--precision", o.precision, {.proven = true});
+  reject_if_given(app, "--zeno", o.inverse, "accumulation points are met by the forward map only, not with --inverse");
+  reject_if_given(app, "--max-digits", !precision.proven(), "the ladder's limit needs --precision auto");
+  if (precision.proven()) return run_proven(o, out);
+  with_precision(precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));
     const impact_state<Real> x0{parse_option<Real>("--tau", o.tau), parse_velocity<Real>("--w", o.w)};
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);

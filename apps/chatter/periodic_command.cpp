@@ -9,18 +9,21 @@
 
 #include "chatter/analysis/periodic_orbits.hpp"
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_periodic(CLI::App& app, periodic_options& o) {
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--kappa", o.kappa, "Give the orbits at this kappa (without: the table of bifurcation values)");
-  app.add_option("--orbit", o.orbit, "With --kappa and --from: an orbit of P impacts in M periods (P:M), by Newton's method");
-  app.add_option("--from", o.from, "Start TAU,W of --orbit's Newton iteration");
-  app.add_option("--plot", o.plot, "Without --kappa: draw where each stripe n exists and is stable (PNG or SVG)");
-  app.add_option("--n-max", o.n_max, "Largest flight time n (1 to 1000)")->check(CLI::Range(1, 1000))->capture_default_str();
+  add_r(app, o.r)->required();
+  CLI::Option* kappa = add_kappa(app, o.kappa, "Give the orbits at this kappa (without: the table of bifurcation values)");
+  CLI::Option* orbit =
+      add_text(app, "--orbit", o.orbit, "With --kappa and --from: an orbit of P impacts in M periods (P:M), by Newton's method")
+          ->needs(kappa);
+  CLI::Option* from = add_text(app, "--from", o.from, "Start TAU,W of --orbit's Newton iteration")->needs(orbit);
+  orbit->needs(from);
+  add_figure(app, o.plot, "Without --kappa: draw where each stripe n exists and is stable (PNG or SVG)")->excludes(kappa);
+  add_count(app, "--n-max", o.n_max, 1, 1000, "Largest flight time n (1 to 1000)")->capture_default_str()->excludes(orbit);
   app.footer(
       "Without --kappa: 'n,kappa_sn,kappa_pd,w' - the period-1 orbit with flight time n exists from kappa_sn(n) =\n"
       "n pi (1-r)/(1+r) and its stable branch period-doubles at kappa_pd(n); w = 2 r n / (1 + r).\n"
@@ -41,11 +44,7 @@ std::pair<std::string, std::string> split_two(const std::string& text, char sep,
 }
 
 int whole(const std::string& text, const std::string& option, int lo, int hi) {
-  const double v = parse_option<double>(option, text);
-  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
-    throw error(option + " '" + text + "': must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
-  }
-  return static_cast<int>(v);
+  return static_cast<int>(parse_whole(option, text, lo, hi));
 }
 
 }  // namespace

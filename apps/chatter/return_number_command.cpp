@@ -10,30 +10,38 @@
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/analysis/return_number.hpp"
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
-#include "run_time_precision.hpp"
+#include "options.hpp"
 
 namespace chatter::cli {
 
 void setup_return_number(CLI::App& app, return_number_options& o) {
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--kappa", o.kappa, "One kappa (> 1) or a grid A:B:N of them (N at most 1e6)")->required();
-  app.add_option("--max-impacts", o.max_impacts, "R_max: larger return numbers count as no return (0 to 1e9)")
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}))
+  add_r(app, o.r)->required();
+  add_kappa(app, o.kappa, "One kappa (> 1) or a grid A:B:N of them (N at most 1e6)")->required();
+  add_count(app, "--max-impacts", o.max_impacts, 0, 1000000000,
+            "R_max: larger return numbers count as no return (0 to 1e9)")
       ->capture_default_str();
-  app.add_option("--precision", o.precision,
-                 "LOW,HIGH: the orbit in LOW (double, long-double, quad), checked against HIGH (long-double, quad, "
-                 "mpfr50 or mpfr:D with D digits) with more bits; or auto: proven on balls")
+  add_text(app, "--precision", o.precision,
+           "LOW,HIGH: the orbit in LOW (double, long-double, quad), checked against HIGH (long-double, quad, "
+           "mpfr50 or mpfr:D with D digits) with more bits; or auto: proven on balls")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            if (text == "auto") return std::string();
+            try {
+              parse_precision_pair("--precision", text);
+              return std::string();
+            } catch (const error& e) {
+              return std::string(e.what()).substr(std::string("--precision ").size());
+            }
+          },
+          "LOW,HIGH|auto"))
       ->capture_default_str();
-  app.add_option("--max-digits", o.max_digits, "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
-      ->check(CLI::Range(20, 100000))
-      ->capture_default_str();
-  app.add_option("--threads", o.threads, "Threads (default: all cores); the result does not depend on it")
-      ->check(CLI::Range(0, 1024));
-  app.add_option("--out", o.out, "Write the CSV here instead of standard output");
-  app.add_option("--plot", o.plot, "Draw log10(1 + R) against kappa (the paper's Fig. 12) as PNG or SVG");
+  add_max_digits(app, o.max_digits);
+  add_threads(app, o.threads);
+  add_output(app, "--out", o.out, "Write the CSV here instead of standard output");
+  add_figure(app, o.plot, "Draw log10(1 + R) against kappa (the paper's Fig. 12) as PNG or SVG");
   app.footer(
       "R is the number of impacts of the trajectory from the detachment point (tau_D, 0) before its first impact\n"
       "in the invariant chattering region (the first state whose orbit comes to rest by its next detachment\n"
@@ -90,23 +98,25 @@ struct return_number_points {
   }
 };
 
+constexpr const char* lift_off_rule = "every kappa must be > 1 (the return number needs a detachment phase)";
+constexpr double max_proven_impacts = 1e8;  // on balls an impact costs 40 us to 2 ms
+
+// Grid points times R_max, the impacts the run may have to take, against the limit stated in --help.
+void check_work(const return_number_options& o, std::int64_t points, double limit) {
+  const double impacts = static_cast<double>(points) * static_cast<double>(o.max_impacts + 1);
+  if (impacts > limit) {
+    throw error(fmt::format("--kappa '{}' with --max-impacts {}: {} points x {} impacts = {:.3g}, more than the limit "
+                            "of {:.0e} for --precision {}",
+                            o.kappa, o.max_impacts, points, o.max_impacts + 1, impacts, limit, o.precision));
+  }
+}
+
 template <real_number Low, real_number High>
 void run_pair(const return_number_options& o, unsigned high_digits, std::ostream& out) {
   const Low r = parse_r<Low>(o.r);
-  linear_grid<Low> grid{Low(0), Low(0), 1};
-  if (o.kappa.find(':') != std::string::npos) {
-    grid = parse_option_grid<Low>(o.kappa);
-  } else {
-    const Low kappa = parse_kappa<Low>(o.kappa);
-    grid = {kappa, kappa, 1};
-  }
-  if (!(grid.first > Low(1))) {
-    throw error("--kappa '" + o.kappa + "': every kappa must be > 1 (the return number needs a detachment phase)");
-  }
-  if (grid.n > max_decimal_grid) {
-    throw error("--kappa '" + o.kappa + "': at most " + std::to_string(max_decimal_grid) +
-                " values (each an orbit of up to R_max impacts, kept until the end)");
-  }
+  const linear_grid<Low> grid = parse_value_or_grid<Low>(
+      "--kappa", o.kappa, [](const Low& k) { return k > Low(1) && is_finite(k); }, lift_off_rule, max_decimal_grid);
+  check_work(o, grid.n, max_impacts_total);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
@@ -162,8 +172,8 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
 void run_proven(const return_number_options& o, std::ostream& out) {
   const decimal_parameter r = parse_decimal_values("--r", o.r, false, valid_r_enclosure, parameters<double>::r_rule).front();
   const std::vector<decimal_parameter> kappa =
-      parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure,
-                           "every kappa must be > 1 (the return number needs a detachment phase)");
+      parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure, lift_off_rule);
+  check_work(o, static_cast<std::int64_t>(kappa.size()), max_proven_impacts);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
@@ -221,25 +231,14 @@ void run_proven(const return_number_options& o, std::ostream& out) {
 }  // namespace
 
 void run_return_number(const return_number_options& o, std::ostream& out, const CLI::App& app) {
-  const bool max_digits_given = app.count("--max-digits") > 0;
+  reject_if_given(app, "--max-digits", o.precision != "auto", "the ladder's limit needs --precision auto");
   if (o.precision == "auto") return run_proven(o, out);
-  if (max_digits_given) throw error("--max-digits " + std::to_string(o.max_digits) + ": needs --precision auto");
-  const auto comma = o.precision.find(',');
-  if (comma == std::string::npos) {
-    throw error("--precision '" + o.precision + "': give two precisions LOW,HIGH, for example double,quad, or auto");
-  }
-  const precision_choice low = parse_precision_choice("--precision", o.precision.substr(0, comma));
-  const precision_choice high = parse_precision_choice("--precision", o.precision.substr(comma + 1));
-  if (low.name == "mpfr") {
-    throw error("--precision '" + o.precision + "': LOW must be double, long-double or quad");
-  }
-  if (high.name == "double" || precision_choice_bits(high) <= precision_choice_bits(low)) {
-    throw error("--precision '" + o.precision + "': HIGH must have more bits than LOW");
-  }
-  const precision_scope<mpfr_dynamic> scope(high.digits10);
-  with_precision_choice(low, [&]<class Low>() {
-    with_precision_choice(high, [&]<class High>() {
-      if constexpr (!std::is_same_v<Low, mpfr_dynamic> && !std::is_same_v<High, double> &&
+  const auto [low, high] = parse_precision_pair("--precision", o.precision);
+  const precision_scope<mpfr_dynamic> scope(high.name == "mpfr" ? high.digits10 : 50U);
+  with_precision<true>(low, [&]<class Low>() {
+    with_precision<true>(high, [&]<class High>() {
+      if constexpr (!std::is_same_v<Low, mpfr_dynamic> && !std::is_same_v<Low, mpfr50> && !std::is_same_v<High, mpfr50> &&
+                    !std::is_same_v<High, double> &&
                     (runtime_precision<High>::value ||
                      std::numeric_limits<High>::digits > std::numeric_limits<Low>::digits)) {
         run_pair<Low, High>(o, high.digits10, out);

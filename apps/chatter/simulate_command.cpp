@@ -7,36 +7,32 @@
 #include <ostream>
 
 #include "chatter/plot/figure.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
 
 void setup_simulate(CLI::App& app, simulate_options& o) {
-  app.add_option("--method", o.method, "event: exact event-driven motion; moreau: Moreau's time-stepping")
-      ->check(CLI::IsMember({"event", "moreau"}))
+  add_choice(app, "--method", o.method, {"event", "moreau"},
+             "event: exact event-driven motion; moreau: Moreau's time-stepping")
       ->capture_default_str();
-  app.add_option("--kappa", o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0), or give --amplitude");
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1")->required();
-  app.add_option("--amplitude", o.amplitude, "Table amplitude A [m] with --g and --omega: kappa = A Omega^2 / g");
-  app.add_option("--h", o.h, "Time step of --method moreau, in excitation periods (> 0)")->capture_default_str();
-  app.add_option("--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
-  app.add_option("--t0", o.t0, "Start time (phase) in periods; the run covers [t0, t0 + t-end]")->capture_default_str();
-  app.add_option("--x0", o.x0, "Initial gap xi at t = 0 (>= 0, dimensionless)")->capture_default_str();
-  app.add_option("--v0", o.v0, "Initial relative velocity w at t = 0 (dimensionless)")->capture_default_str();
-  app.add_option("--zeno", o.zeno, "Accumulation points of --method event: resolve, stall or underflow")
-      ->check(CLI::IsMember({"resolve", "stall", "underflow"}))
-      ->capture_default_str();
-  app.add_option("--samples", o.samples, "Samples of the time series (1 to 1e8)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
-      ->capture_default_str();
-  app.add_option("--out", o.out, "Write the time series here (CSV) instead of to standard output");
-  app.add_option("--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
-  app.add_option("--plot", o.plot, "Draw ball and table against time as PNG or SVG");
-  app.add_flag("--plot-gap", o.plot_gap, "With --plot: draw the gap xi instead of ball and table");
+  add_kappa(app, o.kappa, "Acceleration ratio kappa = A Omega^2 / g (>= 0), or give --amplitude");
+  add_r(app, o.r)->required();
+  add_text(app, "--amplitude", o.amplitude, "Table amplitude A [m] with --g and --omega: kappa = A Omega^2 / g");
+  add_text(app, "--h", o.h, "Time step of --method moreau, in excitation periods (> 0)")->capture_default_str();
+  add_text(app, "--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
+  add_text(app, "--t0", o.t0, "Start time (phase) in periods; the run covers [t0, t0 + t-end]")->capture_default_str();
+  add_text(app, "--x0", o.x0, "Initial gap xi at t = 0 (>= 0, dimensionless)")->capture_default_str();
+  add_text(app, "--v0", o.v0, "Initial relative velocity w at t = 0 (dimensionless)")->capture_default_str();
+  add_zeno(app, o.zeno, "Accumulation points of --method event: resolve, stall or underflow");
+  add_count(app, "--samples", o.samples, 1, 100000000, "Samples of the time series (1 to 1e8)")->capture_default_str();
+  add_output(app, "--out", o.out, "Write the time series here (CSV) instead of to standard output");
+  add_output(app, "--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
+  CLI::Option* plot = add_figure(app, o.plot, "Draw ball and table against time as PNG or SVG");
+  app.add_flag("--plot-gap", o.plot_gap, "With --plot: draw the gap xi instead of ball and table")->needs(plot);
   app.add_flag("--summary", o.summary, "Write one line of counts to standard output and nothing else");
-  app.add_option("--g", o.g, "Gravity [m/s^2]: adds dimensional columns (needs --omega)");
-  app.add_option("--omega", o.omega, "Excitation frequency Omega [rad/s] (needs --g)");
+  add_text(app, "--g", o.g, "Gravity [m/s^2]: adds dimensional columns (needs --omega)");
+  add_text(app, "--omega", o.omega, "Excitation frequency Omega [rad/s] (needs --g)");
   app.footer(
       "Time series columns: t (periods), gap xi, velocity w, table, ball (ball = gap + table), dimensionless;\n"
       "with --g and --omega also t_s, gap_m, velocity_m_s, table_m, ball_m (A = kappa g / Omega^2).\n"
@@ -175,7 +171,10 @@ std::string kappa_text(const simulate_options& o) {
 
 }  // namespace
 
-void run_simulate(const simulate_options& o, std::ostream& out) {
+void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& app) {
+  const bool moreau = o.method == "moreau";
+  reject_if_given(app, "--zeno", moreau, "accumulation points are resolved by --method event only");
+  reject_if_given(app, "--h", !moreau, "the time step belongs to --method moreau; --method event has no step");
   const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
   const double t_end = positive("--t-end", o.t_end);
   const double x0 = parse_option<double>("--x0", o.x0);
@@ -183,13 +182,13 @@ void run_simulate(const simulate_options& o, std::ostream& out) {
   const double v0 = parse_option<double>("--v0", o.v0);
   const double t0 = parse_option<double>("--t0", o.t0);
   const units u = parse_units(o);
-  if (o.method == "moreau") positive("--h", o.h);
+  if (moreau) positive("--h", o.h);
   // Open the files first: an unwritable path fails before any work.
   std::unique_ptr<output_file> series_file = open_output(o.out);
   std::unique_ptr<output_file> impacts_file = open_output(o.impacts);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   const result r =
-      o.method == "moreau" ? simulate_moreau(o, p, t0, t_end, x0, v0, u) : simulate_event(o, p, t0, t_end, x0, v0, u);
+      moreau ? simulate_moreau(o, p, t0, t_end, x0, v0, u) : simulate_event(o, p, t0, t_end, x0, v0, u);
   if (series_file) {
     series_file->stream() << r.series;
     series_file->commit();

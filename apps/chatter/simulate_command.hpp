@@ -30,6 +30,6 @@ struct simulate_options {
 };
 
 void setup_simulate(CLI::App& app, simulate_options& options);
-void run_simulate(const simulate_options& options, std::ostream& out);
+void run_simulate(const simulate_options& options, std::ostream& out, const CLI::App& app);
 
 }  // namespace chatter::cli

@@ -10,26 +10,22 @@
 #include "chatter/analysis/threshold.hpp"
 #include "chatter/plot/figure.hpp"
 #include "chatter/sweep/parallel.hpp"
-#include "cli_support.hpp"
+#include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
-#include "run_time_precision.hpp"
+#include "options.hpp"
 
 namespace chatter::cli {
 
 void setup_threshold(CLI::App& app, threshold_options& o) {
-  app.add_option("--r", o.r, "Restitution coefficient, 0 < r < 1, or a grid A:B:N of them (the curve)")->required();
-  app.add_option("--precision", o.precision,
-                 "double, long-double, quad, mpfr50 or mpfr:D (D decimal digits); or auto: proven on balls")
-      ->capture_default_str();
-  app.add_option("--max-digits", o.max_digits, "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
-      ->check(CLI::Range(20, 100000))
-      ->capture_default_str();
-  app.add_option("--digits", o.digits, "Bisect to this many significant digits (default: what the precision supports)")
-      ->check(CLI::Range(1, 100000));
-  app.add_option("--threads", o.threads, "Threads for a grid of r (default: all cores)")->check(CLI::Range(0, 1024));
-  app.add_option("--out", o.out, "Write the CSV here instead of standard output");
-  app.add_option("--plot", o.plot, "Draw the curve kappa_hat(r) (needs --r A:B:N) as PNG or SVG");
+  add_r(app, o.r, "Restitution coefficient, 0 < r < 1, or a grid A:B:N of them (the curve; N at most 1e6)")->required();
+  add_precision(app, o.precision, {.mpfr_digits = true, .proven = true});
+  add_max_digits(app, o.max_digits);
+  add_count(app, "--digits", o.digits, 1, 100000,
+            "Bisect to this many significant digits, 1 to 100000 (default: what the precision supports)");
+  add_threads(app, o.threads, "a grid of r");
+  add_output(app, "--out", o.out, "Write the CSV here instead of standard output");
+  add_figure(app, o.plot, "Draw the curve kappa_hat(r) (needs --r A:B:N) as PNG or SVG");
   app.footer(
       "kappa_hat(r): below it the trajectory from the detachment point (tau_D, 0) chatters and comes to rest\n"
       "strictly before the next detachment instant tau_D + 1; above it an impact falls after tau_D + 1. Each kappa\n"
@@ -68,20 +64,8 @@ std::pair<std::string, int> common_prefix(const std::string& a, const std::strin
 
 template <real_number Real>
 void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out) {
-  linear_grid<Real> grid{Real(0), Real(0), 1};
-  if (o.r.find(':') != std::string::npos) {
-    try {
-      grid = parse_grid<Real>(o.r);
-    } catch (const error& e) {
-      throw error(std::string("--r: ") + e.what());
-    }
-    if (!parameters<Real>::valid_r(grid.first) || !parameters<Real>::valid_r(grid.last)) {
-      throw error("--r '" + o.r + "': " + parameters<Real>::r_rule);
-    }
-  } else {
-    const Real r = parse_r<Real>(o.r);
-    grid = {r, r, 1};
-  }
+  const linear_grid<Real> grid =
+      parse_value_or_grid<Real>("--r", o.r, parameters<Real>::valid_r, parameters<Real>::r_rule, max_decimal_grid);
   if (!o.plot.empty() && grid.n < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
   // Bits to bisect to: what the type supports (all but 8 bits), or the digits asked for
   // (3.33 bits per digit and a few more), never more than the type supports.
@@ -179,11 +163,14 @@ void run_proven(const threshold_options& o, std::ostream& out) {
 }  // namespace
 
 void run_threshold(const threshold_options& o, std::ostream& out, const CLI::App& app) {
-  if (o.precision == "auto") return run_proven(o, out);
-  if (app.count("--max-digits") > 0) throw error("--max-digits " + std::to_string(o.max_digits) + ": needs --precision auto");
-  const precision_choice p = parse_precision_choice("--precision", o.precision);
+  const precision_choice p =
+      as_runtime_mpfr(parse_precision("--precision", o.precision, {.mpfr_digits = true, .proven = true}));
+  reject_if_given(app, "--max-digits", !p.proven(), "the ladder's limit needs --precision auto");
+  if (p.proven()) return run_proven(o, out);
   const precision_scope<mpfr_dynamic> scope(p.digits10);
-  with_precision_choice(p, [&]<class Real>() { run_typed<Real>(o, p.digits10, out); });
+  with_precision<true>(p, [&]<class Real>() {
+    if constexpr (!std::is_same_v<Real, mpfr50>) run_typed<Real>(o, p.digits10, out);
+  });
 }
 
 }  // namespace chatter::cli

@@ -1,0 +1,222 @@
+#include "options.hpp"
+
+#include <charconv>
+
+namespace chatter::cli {
+
+namespace {
+
+// The rule of every whole-number option: digits, an optional '-', no leading zeros.
+std::string whole_number_error(const std::string& text, std::int64_t lo, std::int64_t hi) {
+  const std::string rule = "'" + text + "' is not a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  const std::string_view digits = text.size() > 0 && text[0] == '-' ? std::string_view(text).substr(1) : text;
+  if (digits.empty() || (digits.size() > 1 && digits[0] == '0')) return rule;
+  for (char c : digits) {
+    if (c < '0' || c > '9') return rule;
+  }
+  std::int64_t x = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (ec != std::errc() || end != text.data() + text.size() || x < lo || x > hi) return rule;
+  return {};
+}
+
+CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
+  return {[lo, hi](std::string& text) { return whole_number_error(text, lo, hi); },
+          "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]"};
+}
+
+const CLI::Validator not_empty{[](std::string& text) { return text.empty() ? std::string("an empty value") : std::string(); },
+                               ""};
+
+}  // namespace
+
+std::int64_t parse_whole(std::string_view option, const std::string& text, std::int64_t lo, std::int64_t hi) {
+  const std::string why = whole_number_error(text, lo, hi);
+  if (!why.empty()) throw error(std::string(option) + ": " + why);
+  return std::stoll(text);
+}
+
+CLI::Option* add_count(CLI::App& app, const std::string& name, std::int64_t& value, std::int64_t lo, std::int64_t hi,
+                       const std::string& help) {
+  return app.add_option(name, value, help)->check(whole_number(lo, hi));
+}
+
+CLI::Option* add_count(CLI::App& app, const std::string& name, int& value, int lo, int hi, const std::string& help) {
+  return app.add_option(name, value, help)->check(whole_number(lo, hi));
+}
+
+CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value, const std::string& help) {
+  return app.add_option(name, value, help)->check(not_empty);
+}
+
+CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value, const std::vector<std::string>& names,
+                        const std::string& help) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return app
+      .add_option(name, value, help)
+      ->check(CLI::Validator(
+          [names, list](std::string& text) {
+            for (const std::string& n : names) {
+              if (text == n) return std::string();
+            }
+            return "'" + text + "' is not one of " + list;
+          },
+          "{" + list + "}"));
+}
+
+CLI::Option* add_kappa(CLI::App& app, std::string& value, const std::string& help) {
+  return add_text(app, "--kappa", value, help);
+}
+
+CLI::Option* add_r(CLI::App& app, std::string& value, const std::string& help) { return add_text(app, "--r", value, help); }
+
+CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what) {
+  return add_count(app, "--threads", value, 0, max_threads,
+                   "Threads" + (what.empty() ? "" : " for " + what) +
+                       ", 0 to 1024 (default 0: all cores); the result does not depend on it");
+}
+
+CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help) {
+  return add_choice(app, "--zeno", value, {"resolve", "stall", "underflow"}, help)->capture_default_str();
+}
+
+zeno_policy zeno_policy_named(std::string_view name) {
+  if (name == "stall") return zeno_policy::stall;
+  if (name == "underflow") return zeno_policy::underflow;
+  return zeno_policy::resolve;
+}
+
+CLI::Option* add_output(CLI::App& app, const std::string& name, std::string& value, const std::string& help) {
+  return add_text(app, name, value, help);
+}
+
+std::string figure_rule(const std::string& path) {
+  auto stem_with = [&](const std::string& e) {
+    const auto slash = path.find_last_of('/');
+    const std::size_t base = slash == std::string::npos ? 0 : slash + 1;
+    return path.size() > base + e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (stem_with(".png") || stem_with(".svg")) return {};
+  return "'" + path + "': a figure's file name must be a name ending in .png or .svg";
+}
+
+CLI::Option* add_figure(CLI::App& app, std::string& value, const std::string& help) {
+  return app.add_option("--plot", value, help)->check(CLI::Validator(figure_rule, "FILE.png|FILE.svg"));
+}
+
+CLI::Option* add_max_digits(CLI::App& app, int& value) {
+  return add_count(app, "--max-digits", value, 20, 100000,
+                   "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
+      ->capture_default_str();
+}
+
+void reject_if_given(const CLI::App& app, const std::string& option, bool unused, const std::string& why) {
+  if (unused && app.count(option) > 0) throw error(option + ": " + why);
+}
+
+precision_choice parse_precision(std::string_view option, std::string_view text, precision_forms forms) {
+  for (const precision_kind& k : fixed_precisions) {
+    if (text == k.name) return {k.name, text == "mpfr50" ? 50U : 0U, k.bits};
+  }
+  if (forms.proven && text == "auto") return {"auto", 0, 0};
+  const std::string t(text);
+  if (forms.mpfr_digits && text.substr(0, 5) == "mpfr:") {
+    const std::string digits(text.substr(5));
+    if (!whole_number_error(digits, mpfr_digits_min, mpfr_digits_max).empty()) {
+      throw error(std::string(option) + " '" + t + "': mpfr:D needs a whole number of digits D from " +
+                  std::to_string(mpfr_digits_min) + " to " + std::to_string(mpfr_digits_max));
+    }
+    const auto d = static_cast<unsigned>(std::stoul(digits));
+    return {"mpfr", d, static_cast<int>(boost::multiprecision::detail::digits10_2_2(d))};
+  }
+  throw error(std::string(option) + " '" + t + "' is not one of " + precision_help(forms));
+}
+
+precision_choice as_runtime_mpfr(precision_choice p) {
+  if (p.name == "mpfr50") p.name = "mpfr";
+  return p;
+}
+
+std::string precision_help(precision_forms forms) {
+  std::string list;
+  for (const precision_kind& k : fixed_precisions) list += std::string(list.empty() ? "" : ", ") + k.name;
+  if (forms.mpfr_digits) list += ", mpfr:D";
+  if (forms.proven) list += ", auto";
+  return list;
+}
+
+std::pair<precision_choice, precision_choice> parse_precision_pair(std::string_view option, std::string_view text) {
+  const std::string name(option);
+  const std::string t(text);
+  const auto comma = text.find(',');
+  if (comma == std::string_view::npos) {
+    throw error(name + " '" + t + "': give two precisions LOW,HIGH, for example double,quad, or auto");
+  }
+  const precision_choice low = parse_precision(option, text.substr(0, comma), {});
+  precision_choice high = parse_precision(option, text.substr(comma + 1), {.mpfr_digits = true});
+  high = as_runtime_mpfr(high);
+  if (low.name == "mpfr50") throw error(name + " '" + t + "': LOW must be double, long-double or quad");
+  if (high.bits <= low.bits) throw error(name + " '" + t + "': HIGH must have more bits than LOW");
+  return {low, high};
+}
+
+CLI::Option* add_precision(CLI::App& app, std::string& value, precision_forms forms) {
+  std::string help = "Real type of the computation and of parsing the input: " + precision_help(forms);
+  if (forms.mpfr_digits) help += " (MPFR with D decimal digits)";
+  if (forms.proven) help += "; auto: proven on balls";
+  return app.add_option("--precision", value, help)
+      ->check(CLI::Validator(
+          [forms](std::string& text) {
+            try {
+              parse_precision("", text, forms);
+              return std::string();
+            } catch (const error& e) {
+              return std::string(e.what()).substr(1);  // without the empty option name's space
+            }
+          },
+          "PRECISION"))
+      ->capture_default_str();
+}
+
+linear_grid<double> parse_grid_form(std::string_view option, const std::string& text, std::int64_t max_points) {
+  const std::string name(option);
+  linear_grid<double> g{0, 0, 1};
+  try {
+    g = parse_grid<double>(text);  // the form, N and its rules
+  } catch (const error& e) {
+    throw error(name + ": " + e.what());
+  }
+  if (g.n > max_points) {
+    throw error(name + " '" + text + "': at most " + std::to_string(max_points) + " grid points here");
+  }
+  return g;
+}
+
+std::vector<decimal_parameter> parse_decimal_values(std::string_view option, const std::string& text, bool grid_allowed,
+                                                    bool (*valid)(const ball&), const char* rule) {
+  const std::string name(option);
+  std::vector<decimal_parameter> values;
+  if (grid_allowed && text.find(':') != std::string::npos) {
+    const linear_grid<double> g = parse_grid_form(option, text, max_decimal_grid);
+    const auto c1 = text.find(':');
+    const auto c2 = text.find(':', c1 + 1);
+    values = decimal_grid(text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), g.n);
+  } else {
+    parse_option<double>(option, text);  // the decimal syntax
+    values = {{text, text, 0, 1}};
+  }
+  // Decimals of n digits are told apart from each other and from the bounds of the rules with about 3.4 n bits.
+  const precision_scope<ball> scope(static_cast<unsigned>(text.size() + 20));
+  const ball first = ball::from_decimal(values.front().first);
+  const ball last = ball::from_decimal(values.front().last);
+  if (!valid(first) || !valid(last)) throw error(name + " '" + text + "': " + rule);
+  if (values.size() > 1 && !(first < last)) throw error(name + " '" + text + "': the range must run upwards, A < B");
+  return values;
+}
+
+bool valid_kappa_enclosure(const ball& kappa) { return parameters<ball>::valid_kappa(kappa); }
+bool valid_r_enclosure(const ball& r) { return parameters<ball>::valid_r(r); }
+bool lifts_off_enclosure(const ball& kappa) { return kappa > ball(1); }
+
+}  // namespace chatter::cli

@@ -1,0 +1,200 @@
+#pragma once
+// The command line's options, declared and read in one place: each add_* gives an option its
+// name, help and rule; each parse_* reads a value at the chosen precision with an error that
+// names the option, the value and the rule. Every subcommand goes through these, so the same
+// malformed value gets the same answer everywhere.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chatter/analysis/proven_return_number.hpp"
+#include "chatter/chatter.hpp"
+#include "chatter/sweep/grid.hpp"
+
+namespace chatter::cli {
+
+// ---------------------------------------------------------------- sizes
+
+// Work a single run may be asked for, checked before it starts (and stated in --help).
+inline constexpr std::int64_t max_grid_points = 1000000000;  // points of A:B:N
+inline constexpr double max_impacts_total = 1e11;             // impacts of a sweep, about an hour
+
+// ---------------------------------------------------------------- declaring options
+
+// A whole number from lo to hi, written as decimal digits with an optional '-' (no '+', spaces,
+// 0x or leading zeros: the same strictness as the real options).
+CLI::Option* add_count(CLI::App& app, const std::string& name, std::int64_t& value, std::int64_t lo, std::int64_t hi,
+                       const std::string& help);
+CLI::Option* add_count(CLI::App& app, const std::string& name, int& value, int lo, int hi, const std::string& help);
+
+// A value kept as text (parsed later at the run's precision): never empty.
+CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value, const std::string& help);
+
+// One of the names (the first line of --help lists them).
+CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value, const std::vector<std::string>& names,
+                        const std::string& help);
+
+// The model: --kappa (help says what the subcommand needs of it) and --r (0 < r < 1).
+CLI::Option* add_kappa(CLI::App& app, std::string& value, const std::string& help);
+CLI::Option* add_r(CLI::App& app, std::string& value, const std::string& help = "Restitution coefficient, 0 < r < 1");
+
+// --threads, 0 (all cores) to 1024; what: the part of the run that is parallel.
+inline constexpr int max_threads = 1024;
+CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what = "");
+
+// --zeno resolve | stall | underflow; help says where it applies.
+CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help);
+zeno_policy zeno_policy_named(std::string_view name);
+
+// --out style files (never empty) and --plot, whose name must end in .png or .svg.
+CLI::Option* add_output(CLI::App& app, const std::string& name, std::string& value, const std::string& help);
+CLI::Option* add_figure(CLI::App& app, std::string& value, const std::string& help);
+std::string figure_rule(const std::string& path);  // empty if the name is a figure's
+
+// --max-digits of the ladder of --precision auto.
+CLI::Option* add_max_digits(CLI::App& app, int& value);
+
+// An option the chosen mode does not use is an error that says why, never ignored in silence.
+void reject_if_given(const CLI::App& app, const std::string& option, bool unused, const std::string& why);
+
+// ---------------------------------------------------------------- precisions
+
+// The real types by name; bits from std::numeric_limits. mpfr:D (D decimal digits) and auto
+// (balls, proven) are further forms a subcommand may allow.
+struct precision_kind {
+  const char* name;
+  int bits;
+};
+inline const precision_kind fixed_precisions[] = {
+    {"double", std::numeric_limits<double>::digits},
+    {"long-double", std::numeric_limits<long double>::digits},
+    {"quad", std::numeric_limits<quad>::digits},
+    {"mpfr50", std::numeric_limits<mpfr50>::digits},
+};
+inline constexpr unsigned mpfr_digits_min = 20;
+inline constexpr unsigned mpfr_digits_max = 100000;
+
+struct precision_forms {
+  bool mpfr_digits = false;  // mpfr:D
+  bool proven = false;       // auto
+};
+
+// A precision named on the command line.
+struct precision_choice {
+  std::string name;       // a fixed_precisions name, "mpfr" (mpfr:D) or "auto"
+  unsigned digits10 = 0;  // mpfr:D: D; mpfr50: 50
+  int bits = 0;           // significand bits (0 for auto)
+  bool proven() const { return name == "auto"; }
+};
+
+precision_choice parse_precision(std::string_view option, std::string_view text, precision_forms forms);
+
+// mpfr50 as mpfr:50, for the subcommands that run MPFR with its digits set at run time only.
+precision_choice as_runtime_mpfr(precision_choice p);
+std::string precision_help(precision_forms forms);
+
+// LOW,HIGH of a comparison: LOW double, long-double or quad; HIGH with more bits (mpfr:D allowed).
+std::pair<precision_choice, precision_choice> parse_precision_pair(std::string_view option, std::string_view text);
+CLI::Option* add_precision(CLI::App& app, std::string& value, precision_forms forms = {});
+
+// Calls f.template operator()<Real>() with the type of the choice; mpfr:D only where the
+// subcommand allows it (Dynamic), as mpfr_dynamic whose digits the caller sets.
+template <bool Dynamic = false, class F>
+decltype(auto) with_precision(const precision_choice& p, F&& f) {
+  if (p.name == "double") return f.template operator()<double>();
+  if (p.name == "long-double") return f.template operator()<long double>();
+  if (p.name == "quad") return f.template operator()<quad>();
+  if constexpr (Dynamic) {
+    if (p.name == "mpfr") return f.template operator()<mpfr_dynamic>();
+  }
+  if (p.name == "mpfr50") return f.template operator()<mpfr50>();
+  throw std::logic_error("with_precision: '" + p.name + "' was not checked by parse_precision");
+}
+
+// ---------------------------------------------------------------- reading values
+
+// A whole number in a text (a field of an option such as --orbit P:M), by the rule of add_count.
+std::int64_t parse_whole(std::string_view option, const std::string& text, std::int64_t lo, std::int64_t hi);
+
+// parse_real with the option's name in the message: "--kappa: 'x' is not ...".
+template <real_number Real>
+Real parse_option(std::string_view option, std::string_view text) {
+  try {
+    return parse_real<Real>(text);
+  } catch (const error& e) {
+    throw error(std::string(option) + ": " + e.what());
+  }
+}
+
+// A value that must satisfy a rule, "--name 'text': rule" otherwise.
+template <real_number Real, class Rule>
+Real parse_checked(std::string_view option, const std::string& text, Rule&& valid, std::string_view rule) {
+  const Real x = parse_option<Real>(option, text);
+  if (!valid(x)) throw error(std::string(option) + " '" + text + "': " + std::string(rule));
+  return x;
+}
+
+template <real_number Real>
+Real parse_kappa(const std::string& text) {
+  return parse_checked<Real>("--kappa", text, parameters<Real>::valid_kappa, parameters<Real>::kappa_rule);
+}
+
+template <real_number Real>
+Real parse_r(const std::string& text) {
+  return parse_checked<Real>("--r", text, parameters<Real>::valid_r, parameters<Real>::r_rule);
+}
+
+template <real_number Real>
+parameters<Real> parse_parameters(const std::string& kappa_text, const std::string& r_text) {
+  return parameters<Real>(parse_kappa<Real>(kappa_text), parse_r<Real>(r_text));
+}
+
+// A velocity: finite and >= 0.
+template <real_number Real>
+Real parse_velocity(std::string_view option, const std::string& text) {
+  return parse_checked<Real>(option, text, [](const Real& w) { return !(w < Real(0)); }, "w must be >= 0");
+}
+
+// One value, or with a ':' a grid A:B:N (N at most max_points), both ends checked by `valid`.
+template <real_number Real, class Rule>
+linear_grid<Real> parse_value_or_grid(std::string_view option, const std::string& text, Rule&& valid,
+                                      std::string_view rule, std::int64_t max_points);
+
+// For --precision auto: the same forms as decimal texts, both ends on enclosures wide enough
+// to tell the decimals apart.
+inline constexpr std::int64_t max_decimal_grid = 1000000;
+std::vector<decimal_parameter> parse_decimal_values(std::string_view option, const std::string& text, bool grid_allowed,
+                                                    bool (*valid)(const ball&), const char* rule);
+bool valid_kappa_enclosure(const ball& kappa);  // kappa >= 0
+bool valid_r_enclosure(const ball& r);          // 0 < r < 1
+bool lifts_off_enclosure(const ball& kappa);    // kappa > 1
+
+// ---------------------------------------------------------------- implementation of the templates
+
+// The form A:B:N and N's rules, at double (the ends are parsed again at Real by the caller).
+linear_grid<double> parse_grid_form(std::string_view option, const std::string& text, std::int64_t max_points);
+
+template <real_number Real, class Rule>
+linear_grid<Real> parse_value_or_grid(std::string_view option, const std::string& text, Rule&& valid,
+                                      std::string_view rule, std::int64_t max_points) {
+  const std::string name(option);
+  if (text.find(':') == std::string::npos) {
+    const Real x = parse_checked<Real>(option, text, valid, rule);
+    return {x, x, 1};
+  }
+  parse_grid_form(option, text, max_points);
+  linear_grid<Real> g{Real(0), Real(0), 1};
+  try {
+    g = parse_grid<Real>(text);
+  } catch (const error& e) {
+    throw error(name + ": " + e.what());
+  }
+  if (!valid(g.first) || !valid(g.last)) throw error(name + " '" + text + "': " + std::string(rule));
+  return g;
+}
+
+}  // namespace chatter::cli
