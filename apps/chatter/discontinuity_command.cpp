@@ -130,7 +130,7 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
     }
     std::cerr << fmt::format("discontinuity: {} points, {} discontinuities within the sets{}{}\n", points, jumps,
                              crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "",
-                             truncated > 0 ? fmt::format("; {} curves reached the point budget and are coarser than "
+                             truncated > 0 ? fmt::format("; {} curves reached the budget of points or evaluations and are coarser than "
                                                          "--step (lower --w-max or --k)", truncated)
                                            : "");
     out << text;

@@ -17,6 +17,7 @@
 #include "lambda_command.hpp"
 #include "manifold_command.hpp"
 #include "map_command.hpp"
+#include "output_file.hpp"
 #include "orbit_command.hpp"
 #include "periodic_command.hpp"
 #include "return_number_command.hpp"
@@ -140,6 +141,7 @@ int main(int argc, char** argv) {
     // Output that did not reach its file is a failed run, not a silent success.
     std::cout.flush();
     if (!std::cout) throw chatter::error(std::string("writing standard output failed: ") + std::strerror(errno));
+    publish_outputs();  // every output complete: now, and only now, the files take their places
     return 0;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -154,9 +156,11 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << shortened(e.what()) << '\n';
     return 2;
   } catch (const chatter::error& e) {
+    discard_outputs();
     std::cerr << "error: " << shortened(e.what()) << '\n';
     return 2;
   } catch (const std::exception& e) {
+    discard_outputs();
     std::cerr << "error: internal: " << shortened(e.what()) << '\n';
     return 3;
   }

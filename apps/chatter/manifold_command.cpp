@@ -62,8 +62,8 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
       f.points({tau_d - std::floor(tau_d - setup.phase_from)}, {0.0}, {0.85, 0.1, 0.1}, 5.0, "(\u03c4D, 0)");
       save_figure(f, *figure_file);
     }
-    std::cerr << fmt::format("manifold: {} branches, {} points, {} discontinuities{}\n", c.branches.size(), c.points(),
-                             c.jumps, c.truncated ? ", truncated at the point budget" : "");
+    std::cerr << fmt::format("manifold: {} branches, {} points, {} discontinuities, {} evaluations{}\n",
+                             c.branches.size(), c.points(), c.jumps, c.evaluations, c.truncated ? ", truncated at the budget of points or evaluations" : "");
     out << text;
   });
 }

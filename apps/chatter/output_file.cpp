@@ -3,24 +3,63 @@
 #include <cerrno>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "chatter/error.hpp"
 #include "chatter/plot/figure.hpp"
 
 namespace chatter::cli {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// Committed files waiting for the end of the run; each keeps its signal guard until renamed.
+struct pending_output {
+  std::string temporary, target;
+  std::unique_ptr<interrupt_cleanup> on_signal;
+  std::unique_ptr<std::string> guarded_path;  // the string the guard points to
+};
+
+std::vector<pending_output>& pending() {
+  static std::vector<pending_output> files;
+  return files;
+}
+
+// The file a path names, symbolic links followed, also to a target that does not exist yet.
+std::string resolved(const std::string& path) {
+  fs::path p = path;
+  for (int hops = 0; hops < 40; ++hops) {  // the kernel's own limit on a chain of links
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) return p.string();
+    const fs::path next = fs::read_symlink(p, ec);
+    if (ec) return p.string();
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+  throw error("'" + path + "': too many levels of symbolic links");
+}
+
+}  // namespace
+
 output_file::output_file(std::string path) : path_(std::move(path)) {
-  namespace fs = std::filesystem;
   if (path_.empty()) throw error("output path is empty");
-  if (fs::is_directory(path_)) throw error("'" + path_ + "' is a directory, not a file");
-  std::random_device seed;
-  // Beside the target, keeping its extension (figure writers go by it): x.png -> x.part123.png.
-  const std::string tag = ".part" + std::to_string(seed() % 1000000);
-  const auto slash = path_.find_last_of('/');
-  const auto dot = path_.find_last_of('.');
-  const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
-  temporary_ = has_extension ? path_.substr(0, dot) + tag + path_.substr(dot) : path_ + tag;
-  on_signal_ = std::make_unique<interrupt_cleanup>(temporary_.c_str());
+  std::error_code ec;
+  const fs::file_status status = fs::status(path_, ec);
+  if (fs::is_directory(status)) throw error("'" + path_ + "' is a directory, not a file");
+  direct_ = fs::exists(status) && !fs::is_regular_file(status);
+  target_ = direct_ ? path_ : resolved(path_);
+  if (direct_) {
+    temporary_ = target_;
+  } else {
+    std::random_device seed;
+    // Beside the target, keeping its extension (figure writers go by it): x.png -> x.part123.png.
+    const std::string tag = ".part" + std::to_string(seed() % 1000000);
+    const auto slash = target_.find_last_of('/');
+    const auto dot = target_.find_last_of('.');
+    const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+    temporary_ = has_extension ? target_.substr(0, dot) + tag + target_.substr(dot) : target_ + tag;
+    on_signal_ = std::make_unique<interrupt_cleanup>(temporary_.c_str());
+  }
   out_.open(temporary_, std::ios::out | std::ios::trunc);
   if (!out_) throw error("cannot write '" + path_ + "': " + std::strerror(errno));
 }
@@ -28,8 +67,10 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
 output_file::~output_file() {
   if (!committed_) {
     out_.close();
-    std::error_code ignored;
-    std::filesystem::remove(temporary_, ignored);
+    if (!direct_) {
+      std::error_code ignored;
+      fs::remove(temporary_, ignored);
+    }
     on_signal_.reset();
   }
 }
@@ -37,28 +78,42 @@ output_file::~output_file() {
 void output_file::commit() {
   out_.close();
   if (!out_) throw error("writing '" + path_ + "' failed");
-  std::filesystem::rename(temporary_, path_);
   committed_ = true;
-  on_signal_.reset();
+  if (direct_) return;
+  // The guard points into temporary_; hand both to the pending list, which outlives this object.
+  auto kept = std::make_unique<std::string>(temporary_);
+  on_signal_ = std::make_unique<interrupt_cleanup>(kept->c_str());
+  pending().push_back({temporary_, target_, std::move(on_signal_), std::move(kept)});
 }
 
 std::unique_ptr<output_file> open_output(const std::string& path) {
   return path.empty() ? nullptr : std::make_unique<output_file>(path);
 }
 
-std::unique_ptr<output_file> open_figure(const std::string& path) {
-  auto ends = [&](const std::string& e) {
-    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-  };
-  if (!path.empty() && !ends(".png") && !ends(".svg")) {
-    throw error("--plot '" + path + "': the file must end in .png or .svg");
-  }
-  return open_output(path);
-}
+std::unique_ptr<output_file> open_figure(const std::string& path) { return open_output(path); }
 
 void save_figure(const plot::figure& f, output_file& file) {
   f.save(file.temporary_path());
   file.commit();
+}
+
+void publish_outputs() {
+  for (pending_output& p : pending()) {
+    std::error_code ec;
+    fs::rename(p.temporary, p.target, ec);
+    if (ec) throw error("cannot put '" + p.target + "' in place: " + ec.message());
+    p.on_signal.reset();
+  }
+  pending().clear();
+}
+
+void discard_outputs() {
+  for (pending_output& p : pending()) {
+    std::error_code ignored;
+    fs::remove(p.temporary, ignored);
+    p.on_signal.reset();
+  }
+  pending().clear();
 }
 
 }  // namespace chatter::cli

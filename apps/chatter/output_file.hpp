@@ -1,7 +1,11 @@
 #pragma once
-// An output file that appears only when complete: the text goes to a temporary
-// file beside it, which replaces the target on commit(). Opened before any
-// computation, so an unwritable path is an error before work is done.
+// Output files that appear only when the whole run is complete. Each is written to a temporary
+// beside its target; commit() closes and checks it, and main renames every committed file into
+// place together (publish_outputs) once the run has succeeded and standard output is written, or
+// removes them all if it failed (discard_outputs). Files are opened before any computation, so an
+// unwritable path is an error before work is done. A target that exists and is not a regular
+// file (a FIFO, a device) is written to directly; a symbolic link is followed, so the link stays
+// and the file it names is replaced.
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -25,11 +29,14 @@ class output_file {
   std::ostream& stream() { return out_; }
   // For writers that open the file themselves (figures): write here, then commit().
   const std::string& temporary_path() const { return temporary_; }
+  // Complete: closed and checked; put in place with the run's other outputs by publish_outputs().
   void commit();
 
  private:
-  std::string path_;
-  std::string temporary_;
+  std::string path_;       // as given, for messages
+  std::string target_;     // the file replaced: path_ with symbolic links followed
+  std::string temporary_;  // target_ itself when writing directly
+  bool direct_ = false;    // a FIFO or device: no temporary, no rename
   std::unique_ptr<interrupt_cleanup> on_signal_;  // removes the temporary if a signal stops the run
   std::ofstream out_;
   bool committed_ = false;
@@ -38,10 +45,15 @@ class output_file {
 // The output file for an option, or none if the option was not given.
 std::unique_ptr<output_file> open_output(const std::string& path);
 
-// The same for --plot, whose path must end in .png or .svg (checked before anything is opened).
+// The same for --plot (its name was checked by the option).
 std::unique_ptr<output_file> open_figure(const std::string& path);
 
-// Draws f into the figure file and puts it in place.
+// Draws f into the figure file and commits it.
 void save_figure(const plot::figure& f, output_file& file);
+
+// Renames every committed file into place (main, after a successful run).
+void publish_outputs();
+// Removes every committed file's temporary (main, after a failed run).
+void discard_outputs();
 
 }  // namespace chatter::cli

@@ -22,8 +22,8 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   add_text(app, "--h", o.h, "Time step of --method moreau, in excitation periods (> 0)")->capture_default_str();
   add_text(app, "--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
   add_text(app, "--t0", o.t0, "Start time (phase) in periods; the run covers [t0, t0 + t-end]")->capture_default_str();
-  add_text(app, "--x0", o.x0, "Initial gap xi at t = 0 (>= 0, dimensionless)")->capture_default_str();
-  add_text(app, "--v0", o.v0, "Initial relative velocity w at t = 0 (dimensionless)")->capture_default_str();
+  add_text(app, "--x0", o.x0, "Initial gap xi at t = 0 (0 to 1e12, dimensionless)")->capture_default_str();
+  add_text(app, "--v0", o.v0, "Initial relative velocity w at t = 0 (-1e6 to 1e6, dimensionless)")->capture_default_str();
   add_zeno(app, o.zeno, "Accumulation points of --method event: resolve, stall or underflow");
   add_count(app, "--samples", o.samples, 1, 100000000, "Samples of the time series (1 to 1e8)")->capture_default_str();
   add_output(app, "--out", o.out, "Write the time series here (CSV) instead of to standard output");
@@ -177,9 +177,11 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   reject_if_given(app, "--h", !moreau, "the time step belongs to --method moreau; --method event has no step");
   const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
   const double t_end = positive("--t-end", o.t_end);
-  const double x0 = parse_option<double>("--x0", o.x0);
-  if (x0 < 0) throw error("--x0 '" + o.x0 + "': the initial gap must be >= 0");
-  const double v0 = parse_option<double>("--v0", o.v0);
+  // Beyond these a flight spans more than 1e6 periods, where double no longer resolves the phase.
+  const double x0 = parse_checked<double>("--x0", o.x0, [](double x) { return x >= 0 && x <= 1e12; },
+                                          "the initial gap must lie in [0, 1e12]");
+  const double v0 = parse_checked<double>("--v0", o.v0, [](double v) { return std::abs(v) <= 1e6; },
+                                          "the initial velocity must lie in [-1e6, 1e6]");
   const double t0 = parse_option<double>("--t0", o.t0);
   const units u = parse_units(o);
   if (moreau) positive("--h", o.h);

@@ -35,6 +35,20 @@ TEST(CurveTracker, ACircleIsOneBranchWithinTheStepAndAngle) {
   EXPECT_LE(c.evaluations, 2 * c.points() + 8);
 }
 
+TEST(CurveTracker, NoiseEndsAtTheEvaluationBudgetInsteadOfRefiningForever) {
+  // An image that is noise at every scale (a hash of s): every segment fails the checks, down to
+  // the resolution of s, without a point being emitted; only the budget ends it.
+  auto noise = [](double s) -> point {
+    const double h = std::sin(s * 12345.678) * 43758.5453;
+    return impact_state<double>{h - std::floor(h), 0.5};
+  };
+  tracking_settings t;
+  t.max_evaluations = 20000;
+  const tracked_curve<double> c = track_curve<double>(noise, 0.0, 1.0, {}, t);
+  EXPECT_TRUE(c.truncated);
+  EXPECT_LE(c.evaluations, t.max_evaluations + 2 * t.initial_points);
+}
+
 TEST(CurveTracker, AJumpSplitsTheCurveAtTheResolutionOfTheParameter) {
   auto step = [](double s) -> point { return impact_state<double>{s, s < 0.3 ? 0.2 : 0.5}; };
   const tracked_curve<double> c = track_curve<double>(step, 0.0, 1.0);

@@ -74,5 +74,40 @@ TEST(Motion, RestingBallBelowOneGStaysOnTheTable) {
   }
 }
 
+TEST(Motion, ReportsOnlyTheEventsUpToTheEnd) {
+  const parameters<double> p(1.4, 0.8);
+  const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
+  // Dropped from xi = 0.5 the ball lands after t = 0.5 (free fall of sqrt(0.5 / 1) periods and more):
+  // a run to 0.5 is one flight and no impact.
+  motion<double> short_run{p};
+  int seen = 0;
+  const simulation_counts<double> c =
+      simulate_events(short_run, z, 0.0, 0.5, 0.0, 0.5, [&](const auto&, const auto&) { ++seen; });
+  EXPECT_EQ(seen, 0);
+  EXPECT_EQ(c.impacts, 0);
+  EXPECT_GE(short_run.end(), 0.5);  // the motion itself still covers the run
+  // Over a longer run every event reported lies within it.
+  for (const double t_end : {3.0, 7.25, 40.0}) {
+    motion<double> m{p};
+    std::int64_t impacts = 0;
+    const simulation_counts<double> counts =
+        simulate_events(m, z, 0.0, 0.5, 0.0, t_end, [&](const auto&, const step_result<double>& s) {
+          EXPECT_LE(s.state.tau, t_end);
+          impacts += s.what == event::flight || s.what == event::grazing || s.what == event::stick;
+        });
+    EXPECT_EQ(counts.impacts, impacts) << t_end;
+    EXPECT_GE(m.end(), t_end);
+  }
+}
+
+TEST(Motion, AFallFromFarAboveIsOneJumpNotAWalkOverEveryPeriod) {
+  const parameters<double> p(1.4, 0.8);
+  const impact_map<double> map{p};
+  // From 1e12 the fall takes about 1e6 periods: xi = 1e12 - s^2 (s in periods, g = 2 here).
+  const landing<double> l = first_landing_from_gap(map, 0.0, 1e12, 0.0);
+  EXPECT_NEAR(l.s, 1e6, 10.0);
+  EXPECT_LT(l.evaluations, 200);
+}
+
 }  // namespace
 }  // namespace chatter

@@ -42,6 +42,9 @@ struct tracking_settings {
   double min_step = 2e-5;   // segments shorter than this are not refined for their angle
   int initial_points = 64;  // uniform samples of [s0, s1] before refinement
   std::int64_t max_points = 4'000'000;  // a budget: beyond it refinement stops (truncated)
+  // The other budget: an image that is noise at the scale of max_step (too little precision
+  // for the seed, say) is refined without emitting points; beyond this many calls it stops too.
+  std::int64_t max_evaluations = 4'000'000;
   bool first_branch_only = false;  // stop at the first break (the border of a region, say)
 };
 
@@ -58,7 +61,7 @@ struct tracked_curve {
   std::vector<std::vector<curve_point<Real>>> branches;
   std::int64_t evaluations = 0;  // calls of image
   std::int64_t jumps = 0;        // splits at discontinuities of the image
-  bool truncated = false;        // max_points was reached: parts are coarser than asked
+  bool truncated = false;        // max_points or max_evaluations was reached: parts are coarser than asked
 
   std::int64_t points() const {
     std::int64_t n = 0;
@@ -103,7 +106,7 @@ class curve_tracker {
   };
 
   sample evaluate(const Real& s) {
-    ++curve_.evaluations;
+    if (++curve_.evaluations >= settings_.max_evaluations) curve_.truncated = true;
     return {s, image_(s)};
   }
 

@@ -20,6 +20,7 @@
 // or nearly) is undecided.
 // The walk ends before duration_bound(), past which xi < 0 for certain, and
 // jumps over the pieces where a lower bound of xi is positive.
+#include <cstdint>
 #include <algorithm>
 #include <cmath>
 
@@ -188,22 +189,27 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   };
   bool concave = pieces.single_piece || pieces.starts_concave;
   Real b = pieces.single_piece ? s_end : pieces.first_end;
-  // High above the table xi(s) >= s (v - kappa / pi - s) - kappa / pi^2 > 0 for s in
-  // (far_lo, far_hi): the walk may jump over every piece there (a backward orbit
-  // gains a factor 1 / r in velocity per impact; its flights soon span thousands of periods).
+  // High above the table xi(s) >= gap0 + s (v - kappa / pi - s) - kappa / pi^2 > 0 for s in
+  // (far_lo, far_hi): the walk may jump over every piece there (a backward orbit gains a factor
+  // 1 / r in velocity per impact, so its flights soon span thousands of periods; a ball dropped
+  // from high up falls for sqrt(gap0) periods).
   Real far_lo(0);
   Real far_hi(0);
   {
     using std::sqrt;
     const Real p = v0 - f.constants().kappa_over_pi;
-    if (p > Real(8)) {
-      const Real disc = p * p - 8 * f.constants().kappa_over_two_pi_sq;
+    if (from_impact ? p > Real(8) : gap_a > Real(16)) {
+      const Real disc = p * p + 4 * (gap_a - 2 * f.constants().kappa_over_two_pi_sq);
       if (disc > Real(0)) {
-        far_lo = (p - sqrt(disc)) / 2;
+        far_lo = max(Real(0), Real((p - sqrt(disc)) / 2));
         far_hi = (p + sqrt(disc)) / 2;
       }
     }
   }
+  // Every piece is one evaluation; a flight that would need more than this many (it spans more
+  // periods than the jump above can skip) ends in an error instead of a walk without end.
+  constexpr std::int64_t max_pieces = 10000000;
+  std::int64_t pieces_walked = 0;
   // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
   auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
     // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
@@ -341,6 +347,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     concave = odd != pieces.starts_concave;
     b = piece_end(m, odd);
     if (!(b > a)) throw error("internal: the flight's pieces are below the resolution of the real type");
+    if (++pieces_walked > max_pieces) {
+      throw error("a flight of more than 5e6 excitation periods: beyond the landing search's budget");
+    }
   }
 }
 

@@ -141,6 +141,7 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
     const landing<Real> l = first_landing_from_gap(map, t0, gap0, w0);
     m.add({t0, t0 + l.s, false, gap0, w0});
     x = {t0 + l.s, l.grazing ? zero : Real(-map.params().r() * l.velocity)};
+    if (!(x.tau <= t_end)) return counts;  // the first landing is after the end: a flight only
     ++counts.impacts;
     observer(impact_state<Real>{t0, w0}, step_result<Real>{x, l.grazing ? event::grazing : event::flight, l.s, 0});
   } else if (w0 < zero) {
@@ -154,36 +155,40 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
   }
   while (at(x.tau) < t_end) {
     step_result<Real> s = z(x);
-    counts.last = s.what;
     const Real start = at(x.tau);
     const Real end = at(s.state.tau);
     switch (s.what) {
       case event::flight:
       case event::grazing:
         m.add({start, end, false, zero, x.w});
-        ++counts.impacts;
         break;
       case event::stick: {
         const Real lift = at(s.state.tau - s.flight_time);
         m.add({start, lift, true, zero, zero});
         m.add({lift, end, false, zero, zero});
-        ++counts.contact_phases;
-        ++counts.impacts;
         break;
       }
       case event::accumulation:
       case event::stuck:
         m.add({start, end, true, zero, zero});  // the chattering tail: xi ~ w^2
-        ++counts.accumulations;
         break;
       case event::rest:
         m.add({start, t_end, true, zero, zero});
-        ++counts.contact_phases;
         break;
       case event::escape:
       case event::undecided:  // enclosures only; the motion in time runs on floating point
         break;
     }
+    // A step that ends after t_end is motion up to t_end (its segments above), not an event of the run.
+    const bool open_ended = s.what == event::rest || s.what == event::escape || s.what == event::undecided;
+    if (!open_ended && !(end <= t_end)) {
+      if (s.what == event::stick) ++counts.contact_phases;  // it began inside the run
+      break;
+    }
+    counts.impacts += s.what == event::flight || s.what == event::grazing || s.what == event::stick;
+    counts.contact_phases += s.what == event::stick || s.what == event::rest;
+    counts.accumulations += s.what == event::accumulation || s.what == event::stuck;
+    counts.last = s.what;
     const impact_state<Real> from{start, x.w};
     const Real whole = floor(s.state.tau);
     x = {s.state.tau - whole, s.state.w};
