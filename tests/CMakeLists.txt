@@ -25,9 +25,12 @@ target_link_libraries(analysis_return_tests PRIVATE Threads::Threads)
 chatter_test(io_tests io/real_text_test.cpp io/state_text_test.cpp)
 chatter_test(sweep_tests sweep/grid_test.cpp)
 
-add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:chatter_cli>)
-add_test(NAME cli.write_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_error_test.sh $<TARGET_FILE:chatter_cli>)
-add_test(NAME cli.interrupts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh $<TARGET_FILE:chatter_cli>)
+# The command-line contract, one ctest case per class (tests/cli/NAME_test.sh is cli.NAME).
+foreach(name bad_input options outputs limits write_error interrupt version
+             map orbit simulate bifurcation periodic figures lambda curves icr return_number proven help)
+  add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:chatter_cli>)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endforeach()
 add_test(NAME consumer.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 add_subdirectory(siconos)

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# return-number and threshold in floating point: values, limits, bad input.
+set -u
+. "$(dirname "$0")/harness.sh" "$1"
+
+# ---- return-number and threshold ----
+expect_error "return-number kappa 1" "" return-number --r 0.8 --kappa 1
+expect_error "return-number grid from 1" "" return-number --r 0.8 --kappa 1:1.5:3
+expect_error "return-number bad grid" "" return-number --r 0.8 --kappa 1.3:1.2:3
+expect_error "return-number kappa nan" "" return-number --r 0.8 --kappa nan
+expect_error "return-number r 1" "" return-number --r 1 --kappa 1.4
+expect_error "return-number one precision" "" return-number --r 0.8 --kappa 1.4 --precision double
+expect_error "return-number high not higher" "" return-number --r 0.8 --kappa 1.4 --precision quad,double
+expect_error "return-number high too few digits" "" return-number --r 0.8 --kappa 1.4 --precision quad,mpfr:25
+expect_error "return-number mpfr digits" "" return-number --r 0.8 --kappa 1.4 --precision double,mpfr:x
+expect_error "return-number unknown precision" "" return-number --r 0.8 --kappa 1.4 --precision double,float
+expect_error "return-number negative max" "" return-number --r 0.8 --kappa 1.4 --max-impacts -1
+expect_error "return-number bad plot" "" return-number --r 0.8 --kappa 1.4 --plot "$tmp/x.jpg"
+expect_error "return-number unwritable out" "" return-number --r 0.8 --kappa 1.4 --out /nonexistent/dir/x.csv
+"$chatter" return-number --r 0.8 --kappa 1.4:1.5:3 --precision double,quad --out /nonexistent/x.csv 2>/dev/null
+[ ! -e /nonexistent/x.csv ] && pass || fail "no partial output"
+"$chatter" return-number --r 0.8 --kappa 1.4 --precision double,mpfr:25 2>"$tmp/err" >/dev/null
+grep -q "mpfr:25" "$tmp/err" || grep -q "HIGH" "$tmp/err" && pass || fail "precision error names the value: $(cat "$tmp/err")"
+# kappa = 1.4 (r = 0.8): R = 43 and period 15 in quad, confirmed by 60 digits; double finds R = 43 but
+# its orbit parts from quad's, so it is not converged.
+rn=$("$chatter" return-number --r 0.8 --kappa 1.4 --precision quad,mpfr:60 2>"$tmp/err" | tail -1)
+[ "$(echo "$rn" | cut -d, -f2,3,4,6,7,8)" = "43,returned,1,15,43,returned" ] && pass || fail "return-number quad,mpfr:60 at 1.4: $rn"
+grep -q "converged in quad,mpfr:60: 1 (100.0%)" "$tmp/err" && pass || fail "return-number summary: $(cat "$tmp/err")"
+rn=$("$chatter" return-number --r 0.8 --kappa 1.4 2>/dev/null | tail -1)
+[ "$(echo "$rn" | cut -d, -f2,3,4,8)" = "43,returned,0,stopped" ] && pass || fail "return-number double,quad at 1.4: $rn"
+
+finish

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# simulate: the motion in time, its files and summaries.
+set -u
+. "$(dirname "$0")/harness.sh" "$1"
+
+# simulate: bad input, files written whole or not at all, summaries.
+expect_error "simulate t-end 0" "" simulate --kappa 1.4 --r 0.8 --t-end 0
+expect_error "simulate negative x0" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --x0 -1
+expect_error "simulate h nan" "" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 5 --h nan
+expect_error "simulate h negative" "" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 5 --h -1e-3
+expect_error "simulate too many steps" "" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 1e9 --h 1e-9
+expect_error "simulate unknown method" "" simulate --method rk4 --kappa 1.4 --r 0.8 --t-end 5
+expect_error "simulate g without omega" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --g 9.81
+expect_error "simulate unwritable out" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --out /nonexistent/dir/x.csv
+expect_error "simulate samples 0" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --samples 0
+echo keep >"$tmp/mine.csv"
+"$chatter" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 5 --h nan --out "$tmp/mine.csv" 2>/dev/null
+[ "$(cat "$tmp/mine.csv")" = "keep" ] && pass || fail "bad input must leave an existing --out file alone"
+ls "$tmp" | grep -q part && fail "temporary file left behind" || pass
+"$chatter" simulate --kappa 1.4 --r 0.8 --t-end 50 --samples 100 --out "$tmp/series.csv" --impacts "$tmp/impacts.csv" >"$tmp/stdout"
+[ ! -s "$tmp/stdout" ] && [ "$(wc -l <"$tmp/series.csv")" -eq 102 ] && head -1 "$tmp/impacts.csv" | grep -q '^n,tau,w,event,detail$' \
+  && grep -q ',accumulation,' "$tmp/impacts.csv" && pass || fail "simulate files: $(head -3 "$tmp/series.csv")"
+s1=$("$chatter" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 10 --h 1e-3 --summary)
+"$chatter" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 10 --h 1e-3 --impacts "$tmp/mi.csv" --summary >/dev/null
+n_imp=$(grep -c ',impact,' "$tmp/mi.csv")
+n_con=$(grep -c ',contact,' "$tmp/mi.csv")
+[ "$s1" = "steps=10000 impacts=$n_imp contact_phases=$n_con" ] && pass || fail "moreau summary: $s1 vs $n_imp $n_con"
+"$chatter" simulate --kappa 1.4 --r 0.8 --t-end 2 --samples 4 --g 9.81 --omega 50 | head -1 | grep -q 't_s,gap_m,velocity_m_s,table_m,ball_m' && pass || fail "dimensional columns"
+
+expect_error "simulate kappa and amplitude" "" simulate --kappa 1.4 --amplitude 0.01 --g 9.81 --omega 50 --r 0.8 --t-end 5
+expect_error "simulate amplitude without omega" "" simulate --amplitude 0.01 --g 9.81 --r 0.8 --t-end 5
+a1=$("$chatter" simulate --amplitude 0.0054936 --g 9.81 --omega 50 --r 0.8 --t-end 30 --summary)
+a2=$("$chatter" simulate --kappa 1.4 --r 0.8 --t-end 30 --summary)
+[ "$a1" = "$a2" ] && pass || fail "amplitude 0.0054936 m at 50 rad/s is kappa 1.4: $a1 / $a2"
+
+finish
