@@ -12,6 +12,7 @@
 #include "chatter/analysis/invariant_manifold.hpp"
 #include "chatter/sweep/parallel.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
@@ -54,6 +55,7 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
     // Jobs: B^1..B^K, F^1..F^K, then the manifold; each fills its own slot.
     std::vector<tracked_curve<Real>> b(o.k), f(k_f), w(o.manifold_levels > 0 ? 1 : 0);
     const std::int64_t jobs = o.k + k_f + static_cast<std::int64_t>(w.size());
+    progress_bar bar("discontinuity");
     parallel_for(
         jobs, thread_count(o.threads),
         [&](std::int64_t j) {
@@ -69,7 +71,7 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
             w[0] = invariant_manifold(map, s);
           }
         },
-        [](std::int64_t) {});
+        [&](std::int64_t done) { bar.update(done, jobs); });
     std::string text = "set,k,branch,s,tau,phase,w\n";
     for (int k = 1; k <= std::max(o.k, k_f); ++k) {
       if (with_b && k <= o.k) append_curve_rows(text, fmt::format("B,{},", k), b[k - 1]);

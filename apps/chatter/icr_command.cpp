@@ -84,7 +84,8 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
       }
     } else if (o.preimages >= 0) {
       progress_bar bar("icr");
-      grid = entry_index_grid(map, tau_c, tau_c + 1, w_max, nx, ny, o.preimages, thread_count(o.threads));
+      grid = entry_index_grid(map, tau_c, tau_c + 1, w_max, nx, ny, o.preimages, thread_count(o.threads),
+                              [&](std::int64_t done, std::int64_t rows) { bar.update(done, rows); });
       text = "phase,w,entry\n";
       for (int j = 0; j < ny; ++j) {
         for (int i = 0; i < nx; ++i) {

@@ -9,6 +9,7 @@
 #include "chatter/analysis/proven_orbit.hpp"
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
@@ -133,12 +134,20 @@ void run_orbit(const orbit_options& o, std::ostream& out, const CLI::App& app) {
       save_figure(f, *figure_file);
     };
     const zeno_map<Real> forward(map, zeno_policy_named(o.zeno));
+    progress_bar bar("orbit");
+    auto report = [&](std::int64_t n) {
+      if ((n & 0xFFFF) == 0) bar.update(n, o.impacts);
+    };
     auto step = [&](const impact_state<Real>& x) { return o.inverse ? map.backward(x) : forward(x); };
     if (o.summary) {
       keep(x0);
       const orbit_end<Real> end = iterate_periodic<Real>(
-          step, x0, o.impacts, [&](std::int64_t, const step_result<Real>& r) { keep(r.state); });
+          step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
+            keep(r.state);
+            report(n);
+          });
       draw();
+      bar.finish();
       out << fmt::format("impacts={} tau={} w={} event={}\n", end.steps, format_real(end.state.tau),
                          format_real(end.state.w), to_string(end.last));
       return;
@@ -149,6 +158,7 @@ void run_orbit(const orbit_options& o, std::ostream& out, const CLI::App& app) {
                    format_real(x0.tau), format_real(x0.w));
     iterate_periodic<Real>(step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
       keep(r.state);
+      report(n);
       fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{}\n", n, format_real(r.state.tau),
                      format_real(r.state.w), format_real(r.flight_time), to_string(r.what), r.tail_impacts);
       if (buffer.size() > (1U << 20)) {

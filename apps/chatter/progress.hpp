@@ -12,8 +12,12 @@ namespace chatter::cli {
 class progress_bar {
  public:
   explicit progress_bar(const char* what) : what_(what), start_(std::chrono::steady_clock::now()), tty_(isatty(2)) {}
-  ~progress_bar() {
+  ~progress_bar() { finish(); }
+
+  // Ends the bar's line, so what the run writes next to the terminal starts on a line of its own.
+  void finish() {
     if (shown_) std::fputc('\n', stderr);
+    shown_ = false;
   }
 
   void update(std::int64_t done, std::int64_t total) {

@@ -8,6 +8,7 @@
 
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 #include "output_file.hpp"
 
 namespace chatter::cli {
@@ -101,9 +102,11 @@ result simulate_event(const simulate_options& o, const parameters<double>& p, do
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy_named(o.zeno)};
   motion<double> m{p};
   std::int64_t n = 0;
+  progress_bar bar("simulate");
   const simulation_counts<double> c =
       simulate_events(m, z, t0, x0, v0, t0 + t_end, [&](const impact_state<double>&, const step_result<double>& s) {
         ++n;
+        if ((n & 0xFFF) == 0) bar.update(std::llround(1000 * (s.state.tau - t0) / t_end), 1000);
         out.impacts += fmt::format("{},{},{},{},{}\n", n, format_real(s.state.tau), format_real(s.state.w),
                                    to_string(s.what), s.tail_impacts);
       });
@@ -133,7 +136,9 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
   std::int64_t row = 0;
   std::int64_t contact_start = 0;
   std::int64_t previous_run = 0;
+  progress_bar bar("simulate");
   scheme.run({0, x0, v0}, steps, [&](const moreau_state<double>& s) {
+    if ((s.k & 0xFFFFF) == 0) bar.update(s.k, steps);
     const bool impact = book.record(s);
     if (impact) {
       out.impacts += fmt::format("{},{},{},impact,1\n", ++row, format_real(scheme.time(s.k)), format_real(s.velocity));

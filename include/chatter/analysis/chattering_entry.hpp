@@ -10,6 +10,7 @@
 // instant before tau_inf. "Not within max_index" is exact as well: once the first state of the
 // current block of states (those sharing a next detachment instant) has index > max_index,
 // none before it was in the ICR.
+#include <functional>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -136,7 +137,8 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
 // max_index (or is undecided). Row-major from the lowest w; bit-identical for any threads.
 template <real_number Real>
 std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, double phase_hi, double w_max, int nx,
-                                  int ny, int max_index, unsigned threads) {
+                                  int ny, int max_index, unsigned threads,
+                                  const std::function<void(std::int64_t rows_done, std::int64_t rows)>& progress = {}) {
   if (nx < 1 || ny < 1) throw error("entry index grid: at least one cell each way");
   if (!(phase_hi > phase_lo && phase_hi - phase_lo <= 1 && w_max > 0)) {
     throw error("entry index grid: phases must span (0, 1] periods and w_max must be > 0");
@@ -152,7 +154,9 @@ std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, 
           if (e.status == entry_status::entered) out[static_cast<std::size_t>(j) * nx + i] = static_cast<int>(e.index);
         }
       },
-      [](std::int64_t) {});
+      [&](std::int64_t done) {
+        if (progress) progress(done, ny);
+      });
   return out;
 }
 
