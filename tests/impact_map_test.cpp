@@ -195,6 +195,36 @@ TEST(ImpactMap, BackwardFromALiftOffPhaseFindsTheGrazingFlight) {
   }
 }
 
+// Found by fuzz/fuzz_impact_map.cpp: from a phase with cos 2 pi tau < 0 a large kappa throws the
+// ball up for about kappa / pi periods even from w = 1, and the far-flight bound, which took the
+// worst case cos = 1, never let the walk jump: two evaluations per period (51 million at
+// kappa = 1e8, 1.3 s; hours at 1e12, and the int count overflows). The landings are the walk's.
+TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
+  struct far_case {
+    double kappa;
+    impact_state<double> next, back;  // P(0.6, 1) and P^-1 of that, as the walk found them
+  };
+  // The way back misses (0.6, 1): a flight of s periods moves its landing by about
+  // kappa s / w per unit of start phase, and the start phase is rounded to eps s.
+  for (const far_case& c : {far_case{1e4, {2576.7071080208443, 1711.7631600202353}, {0.59999500255071325, 0.94126272454921045}},
+                            far_case{1e8, {25751812.480140757, 28667659.844678834}, {0.72594045475125313, 20958209.542726576}}}) {
+    const impact_map<double> map(parameters<double>(c.kappa, 0.5));
+    const step_result<double> f = map.forward({0.6, 1.0});
+    EXPECT_EQ(f.what, event::flight);
+    EXPECT_NEAR(f.state.tau, c.next.tau, 4 * eps * c.next.tau) << c.kappa;
+    EXPECT_NEAR(f.state.w, c.next.w, 1e-12 * c.next.w) << c.kappa;
+    EXPECT_LT(f.evaluations, 20) << c.kappa;
+    const step_result<double> b = map.backward(c.next);
+    EXPECT_EQ(b.what, event::flight);
+    EXPECT_NEAR(b.state.tau, c.back.tau, 1e-12) << c.kappa;
+    EXPECT_NEAR(b.state.w, c.back.w, 1e-12 * c.back.w) << c.kappa;
+    EXPECT_LT(b.evaluations, 20) << c.kappa;
+  }
+  const impact_map<double> huge(parameters<double>(1e12, 0.5));
+  EXPECT_LT(huge.forward({0.6, 1.0}).evaluations, 20);
+  EXPECT_LT(huge.forward({0.25, 0.0}).evaluations, 20);  // from rest: the stick rule lifts off at tau_D
+}
+
 TEST(ImpactMap, RejectsBrokenStates) {
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   EXPECT_THROW(map.forward({0.0, -1.0}), error);

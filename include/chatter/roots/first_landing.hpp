@@ -188,14 +188,16 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   };
   bool concave = pieces.single_piece || pieces.starts_concave;
   Real b = pieces.single_piece ? s_end : pieces.first_end;
-  // High above the table xi(s) >= s (v - kappa / pi - s) - kappa / pi^2 > 0 for s in
-  // (far_lo, far_hi): the walk may jump over every piece there (a backward orbit
-  // gains a factor 1 / r in velocity per impact; its flights soon span thousands of periods).
+  // High above the table xi(s) >= s (v - (kappa / pi) cos theta - s) - kappa / pi^2 > 0 for s in
+  // (far_lo, far_hi), theta the start phase: the walk may jump over every piece there (a backward
+  // orbit gains a factor 1 / r in velocity per impact; its flights soon span thousands of periods).
+  // The drift term keeps its sign: with cos theta < 0 and a large kappa the ball rises for about
+  // kappa / pi periods even from w = 0, and the worst case cos theta = 1 would walk all those pieces.
   Real far_lo(0);
   Real far_hi(0);
   {
     using std::sqrt;
-    const Real p = v0 - f.constants().kappa_over_pi;
+    const Real p = v0 - f.constants().kappa_over_pi * f.cos_start();
     if (p > Real(8)) {
       const Real disc = p * p - 8 * f.constants().kappa_over_two_pi_sq;
       if (disc > Real(0)) {
