@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "chatter/error.hpp"
+#include "chatter/real_types.hpp"
 #include "chatter/sweep/grid.hpp"
 
 namespace chatter {
@@ -25,6 +26,17 @@ TEST(ParseGrid, TheRangeRunsUpwardsAndOnePointIsOneValue) {
   const linear_grid<double> one = parse_grid<double>("1.5:1.5:1");
   EXPECT_EQ(one.n, 1);
   EXPECT_EQ(one[0], 1.5);
+}
+
+// Found by fuzz/fuzz_grid.cpp: -1e308:1e308:3 passed every rule, and its values were NaN and inf.
+TEST(ParseGrid, RefusesARangeWhoseValuesWouldOverflow) {
+  EXPECT_THROW(parse_grid<double>("-1e308:1e308:3"), error);
+  EXPECT_THROW(parse_grid<double>("0:1.7e308:3"), error);  // (B - A) 2 overflows
+  const linear_grid<double> wide = parse_grid<double>("-4e307:4e307:3");
+  EXPECT_EQ(wide[0], -4e307);
+  EXPECT_EQ(wide[1], 0.0);
+  EXPECT_EQ(wide[2], 4e307);
+  EXPECT_NO_THROW(parse_grid<quad>("-1e308:1e308:3"));  // quad has the range
 }
 
 }  // namespace

@@ -45,6 +45,11 @@ linear_grid<Real> parse_grid(std::string_view text) {
   if (count.empty() || n < 1) throw error("'" + t + "': N must be a whole number from 1 to 1e9");
   if (n == 1 && !(a == b)) throw error("'" + t + "': with N = 1, A and B must be equal");
   if (n > 1 && !(a < b)) throw error("'" + t + "': the range must run upwards, A < B");
+  // operator[] forms (B - A) i before dividing by N - 1: that product must stay finite, or the
+  // values come out infinite or NaN (-1e308:1e308:3 in double).
+  if (n > 1 && !is_finite(Real((b - a) * Real(n - 1)))) {
+    throw error("'" + t + "': (B - A) (N - 1) overflows this precision");
+  }
   return {a, b, n};
 }
 
