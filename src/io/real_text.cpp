@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
+#include <limits>
 #include <type_traits>
 #include <ios>
 
@@ -90,16 +92,66 @@ quad parse_real<quad>(std::string_view text) {
   return checked_range(quad(std::string(text)), text);
 }
 
+namespace {
+
+// floor(log10 |x|) of decimal text, saturating far beyond every type's range (+-10^12);
+// 0 for a zero. MPFR 4.2 overflows its exponent on text such as '0.0000000000001e-324...0'
+// (a huge negative exponent after leading zeros) and returns infinity for what is zero, so
+// values far outside MPFR's range (2^+-(2^30) is about 10^+-323228497) are decided here.
+long long decimal_magnitude(std::string_view t) {
+  constexpr long long cap = 1000000000000LL;
+  std::size_t i = 0;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  long long position = 0;  // power of ten of the first nonzero digit, before the exponent
+  bool nonzero = false;
+  long long integer_digits = 0;
+  for (; i < t.size() && std::isdigit(static_cast<unsigned char>(t[i])); ++i) {
+    if (t[i] != '0') nonzero = true;
+    if (nonzero) integer_digits = std::min(integer_digits + 1, cap);
+  }
+  if (nonzero) position = integer_digits - 1;
+  if (i < t.size() && t[i] == '.') {
+    long long k = 0;
+    for (++i; i < t.size() && std::isdigit(static_cast<unsigned char>(t[i])); ++i) {
+      k = std::min(k + 1, cap);
+      if (!nonzero && t[i] != '0') {
+        nonzero = true;
+        position = -k;
+      }
+    }
+  }
+  if (!nonzero) return 0;
+  long long exponent = 0;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    const bool negative = i < t.size() && t[i] == '-';
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    for (; i < t.size(); ++i) exponent = std::min(exponent * 10 + (t[i] - '0'), cap);
+    if (negative) exponent = -exponent;
+  }
+  return position + exponent;
+}
+
+template <class Mpfr>
+Mpfr parse_mpfr(std::string_view text) {
+  check_syntax(text);
+  constexpr long long far = 2000000000LL;  // beyond MPFR's exponent range either way
+  const long long magnitude = decimal_magnitude(text);
+  if (magnitude < -far) return text.front() == '-' ? Mpfr(-0.0) : Mpfr(0);  // underflow, as strtod
+  if (magnitude > far) return checked_range(Mpfr(std::numeric_limits<double>::infinity()), text);
+  return checked_range(Mpfr(std::string(text)), text);
+}
+
+}  // namespace
+
 template <>
 mpfr50 parse_real<mpfr50>(std::string_view text) {
-  check_syntax(text);
-  return checked_range(mpfr50(std::string(text)), text);
+  return parse_mpfr<mpfr50>(text);
 }
 
 template <>
 mpfr_dynamic parse_real<mpfr_dynamic>(std::string_view text) {
-  check_syntax(text);
-  return checked_range(mpfr_dynamic(std::string(text)), text);
+  return parse_mpfr<mpfr_dynamic>(text);
 }
 
 template <>
@@ -117,9 +169,21 @@ std::string format_real<quad>(const quad& x) {
   return x.str(round_trip_digits<quad>(), std::ios_base::fmtflags{});
 }
 
+namespace {
+
+// Boost 1.74 writes MPFR's -0 as "0", which parses back to +0: the sign is written here, as
+// double, long double and quad write it.
+template <class Mpfr>
+std::string format_mpfr(const Mpfr& x) {
+  if (x == 0 && boost::multiprecision::signbit(x)) return "-0";
+  return x.str(round_trip_digits<Mpfr>(), std::ios_base::fmtflags{});
+}
+
+}  // namespace
+
 template <>
 std::string format_real<mpfr50>(const mpfr50& x) {
-  return x.str(round_trip_digits<mpfr50>(), std::ios_base::fmtflags{});
+  return format_mpfr(x);
 }
 
 }  // namespace chatter
@@ -128,7 +192,7 @@ namespace chatter {
 
 template <>
 std::string format_real<mpfr_dynamic>(const mpfr_dynamic& x) {
-  return x.str(round_trip_digits<mpfr_dynamic>(), std::ios_base::fmtflags{});
+  return format_mpfr(x);
 }
 
 }  // namespace chatter

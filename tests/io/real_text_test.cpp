@@ -50,5 +50,30 @@ TEST(RealText, FormatsWithRoundTripDigits) {
   EXPECT_EQ(format_real(q).size(), 38U);  // "0." and 36 digits
 }
 
+// Found by fuzz/fuzz_real_text.cpp: MPFR overflows its exponent on a huge negative exponent after
+// leading zeros and returned infinity ("outside the range") for what double and quad read as 0.
+TEST(RealText, FarBelowMpfrsRangeIsZeroAndFarAboveIsRefused) {
+  const char* tiny = "0.0000000000001e-3240000000000000000000000000000000";
+  EXPECT_EQ(parse_real<double>(tiny), 0.0);
+  EXPECT_EQ(parse_real<mpfr50>(tiny), 0);
+  EXPECT_TRUE(signbit(parse_real<mpfr50>("-0.001e-99999999999999999999")));
+  EXPECT_EQ(parse_real<mpfr50>("1e-400000000"), 0);  // below MPFR's range: MPFR's own underflow
+  EXPECT_THROW(parse_real<mpfr50>("0.0001e99999999999999999999"), error);
+  EXPECT_THROW(parse_real<mpfr50>("1e400000000"), error);
+  EXPECT_GT(parse_real<mpfr50>("1e300000000"), 0);  // within it
+  const precision_scope<mpfr_dynamic> digits(30);
+  EXPECT_EQ(parse_real<mpfr_dynamic>(tiny), 0);
+}
+
+// Found by fuzz/fuzz_real_text.cpp: MPFR's -0 was written "0", which parses back to +0.
+TEST(RealText, MinusZeroKeepsItsSignInEveryPrecision) {
+  EXPECT_EQ(format_real(-0.0), "-0");
+  EXPECT_EQ(format_real(-0.0L), "-0");
+  EXPECT_EQ(format_real(parse_real<quad>("-0")), "-0");
+  EXPECT_EQ(format_real(parse_real<mpfr50>("-0")), "-0");
+  EXPECT_TRUE(signbit(parse_real<mpfr50>(format_real(parse_real<mpfr50>("-0")))));
+  EXPECT_EQ(format_real(parse_real<mpfr50>("0")), "0");
+}
+
 }  // namespace
 }  // namespace chatter
