@@ -225,6 +225,29 @@ TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
   EXPECT_LT(huge.forward({0.25, 0.0}).evaluations, 20);  // from rest: the stick rule lifts off at tau_D
 }
 
+// Found by fuzz/fuzz_impact_map.cpp: below 1 / max (5.6e-309) the solver's 1 / s overflowed, so
+// g' = -inf, Newton's step was zero and the first bisection point passed for the root
+// (kappa = 0: flight time 0.75 w, landing velocity 0.5 w); at the smallest subnormal the
+// bracket started at 0 and bisection never came down (w = 4.9e-324 landed after 4e-96).
+TEST(ImpactMap, SubnormalVelocitiesFlyTheirFlightTime) {
+  const impact_map<double> still(parameters<double>(0.0, 0.5));  // xi = w s - s^2: s = w exactly
+  for (const double w : {5.4866389487661859e-310, 1e-320, 1e-300}) {
+    const step_result<double> f = still.forward({0.0, w});
+    EXPECT_NEAR(f.flight_time, w, 1e-9 * w) << w;
+    EXPECT_NEAR(f.state.w, 0.5 * w, 1e-9 * w) << w;
+  }
+  const impact_map<double> map(parameters<double>(1.8, 0.5));
+  const double c = 1 + 1.8 * std::sin(2 * std::acos(-1.0) * 0.3);  // flight time -> w / c as w -> 0
+  const step_result<double> f = map.forward({0.3, 1e-315});  // 27 bits left in w
+  EXPECT_NEAR(f.flight_time * c / 1e-315, 1.0, 1e-6);
+  EXPECT_NEAR(f.state.w / (0.5 * 1e-315), 1.0, 1e-6);
+  const double bottom = std::numeric_limits<double>::denorm_min();
+  const step_result<double> g = map.forward({0.3, bottom});  // one bit: only the scale is right
+  EXPECT_LE(g.flight_time, 4 * bottom);
+  EXPECT_LE(g.state.w, 8 * bottom);
+  EXPECT_LT(g.evaluations, 64);
+}
+
 TEST(ImpactMap, RejectsBrokenStates) {
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   EXPECT_THROW(map.forward({0.0, -1.0}), error);

@@ -22,6 +22,7 @@
 // jumps over the pieces where a lower bound of xi is positive.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "chatter/error.hpp"
 #include "chatter/model/departure.hpp"
@@ -52,11 +53,15 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
   // Value and slope only, where Newton's step and its proof need no more.
   auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
     if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
+      // 1 / s overflows for s below 1 / max (subnormal flight times in double): then divide, or
+      // g' is infinite, Newton's step zero, and the first point tried passes for the root.
       const Real inverse = Real(1) / x;
-      const Real slope = (p.velocity - p.gap_rate) * inverse;
+      const bool finite_inverse = is_finite(inverse);
+      auto over_s = [&](const Real& v) { return finite_inverse ? Real(v * inverse) : Real(v / x); };
+      const Real slope = over_s(p.velocity - p.gap_rate);
       if (slope_only) return newton_sample<Real>{p.gap_rate, slope};
-      const Real curvature = (p.acceleration - 2 * slope) * inverse;
-      return newton_sample<Real>{p.gap_rate, slope, curvature, (p.jerk - 3 * curvature) * inverse};
+      const Real curvature = over_s(p.acceleration - 2 * slope);
+      return newton_sample<Real>{p.gap_rate, slope, curvature, over_s(p.jerk - 3 * curvature)};
     }
     return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk};
   };
@@ -209,7 +214,12 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
   auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
     // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
-    const Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
+    Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
+    if constexpr (std::numeric_limits<Real>::has_denorm == std::denorm_present) {
+      // Near the smallest subnormal v0 / (1 + kappa) rounds to 0, and bisection from 0 halves
+      // its way down from b: hundreds of steps, and no root (w = 4.9e-324 landed after 4e-96).
+      if (!(lo > Real(0))) lo = std::numeric_limits<Real>::denorm_min();
+    }
     const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
     const Real guess = c0 > Real(0) ? Real(v0 / c0) : fallback_guess;
     return detail::solve_landing(f, lo, b_, true, guess, tol, evaluations);
