@@ -7,6 +7,9 @@ option(CHATTER_BUILD_APPS "Build the chatter command-line program" ${chatter_top
 option(CHATTER_BUILD_TESTS "Build the tests" ${chatter_top_level})
 option(CHATTER_BUILD_BENCH "Build the benchmarks" ${chatter_top_level})
 option(CHATTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# libFuzzer targets (fuzz/, scripts/fuzz.sh): everything is built with ASan and UBSan and the
+# coverage instrumentation libFuzzer needs, the library included, so it needs clang.
+option(CHATTER_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,9 +27,19 @@ find_package(Quadmath REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Arb REQUIRED)
 
+if(CHATTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CHATTER_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every undefined behaviour ends the run, so that libFuzzer records it as a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(chatter_warnings INTERFACE)
 # -Wno-restrict: GCC 12 warns inside Boost.Multiprecision's string formatting, a known false positive.
-target_compile_options(chatter_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict
+target_compile_options(chatter_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${CHATTER_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_library(chatter
@@ -69,6 +82,9 @@ if(CHATTER_BUILD_TESTS)
 endif()
 if(CHATTER_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(CHATTER_FUZZ OR CHATTER_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 # Install and export, so that find_package(chatter) works for consumers.
