@@ -248,6 +248,20 @@ TEST(ImpactMap, SubnormalVelocitiesFlyTheirFlightTime) {
   EXPECT_LT(g.evaluations, 64);
 }
 
+// Found by fuzz/fuzz_impact_map.cpp (P^-1(P(x)) 2.8e-8 from x): Newton's error law took Halley's
+// constant at the first point only, where xi''' = 0 (cos 2 pi (tau + s) = 0), and accepted a step
+// of 0.09 after 1e4 periods whose error was 2.5e-8; the constants now drift over the step by
+// the next derivative (xi'''' = -4 pi^2 (xi'' + 2)). The reference is the same step in quad.
+TEST(ImpactMap, ALongFlightIsNotAcceptedOnAConstantThatVanishesAtThePoint) {
+  const impact_map<double> map(parameters<double>(1.4, 0.95));
+  const step_result<double> f = map.forward({-3.2, 10752.0});
+  EXPECT_NEAR(f.state.tau, 10748.6622922236777, 64 * eps * f.flight_time);
+  EXPECT_NEAR(f.state.w, 10214.4908501763542, 64 * eps * f.state.w);
+  const step_result<double> b = map.backward(f.state);
+  EXPECT_NEAR(b.state.tau, -3.2, 1e-10);
+  EXPECT_NEAR(b.state.w, 10752.0, 1e-8);
+}
+
 TEST(ImpactMap, RejectsBrokenStates) {
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   EXPECT_THROW(map.forward({0.0, -1.0}), error);

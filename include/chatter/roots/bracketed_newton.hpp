@@ -26,6 +26,8 @@ struct newton_sample {
   Real second_derivative = Real(0);
   Real third_derivative = Real(0);  // sharpens the convergence test of Halley's step
   bool stop = false;
+  // Bounds how far the second and third derivatives drift over a step (0: not known).
+  Real fourth_derivative = Real(0);
 };
 
 template <real_number Real>
@@ -58,7 +60,7 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
   while (out.evaluations < max_evaluations) {
     const newton_sample<Real> sample = evaluate(x);
     const newton_sample<Real> f{point(sample.value), point(sample.derivative), point(sample.second_derivative),
-                                point(sample.third_derivative), sample.stop};
+                                point(sample.third_derivative), sample.stop, point(sample.fourth_derivative)};
     ++out.evaluations;
     out.last_x = x;
     if (f.stop) {
@@ -85,11 +87,16 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     // e' = ((f''/2f')^2 - f'''/6f') e^3, with e ~ step. Halley's constant is taken
     // as the sum of the magnitudes (where the two terms cancel, higher orders
     // take over) and a factor 4 covers the constants drifting over the step.
+    // The constants are those at x, drifted over the step by the next derivative: where f'''
+    // vanishes at x (a flight's phase with cos = 0) Halley's constant at x alone was 1e5 times
+    // too small, and a landing after 1e4 periods was accepted 2.5e-8 off.
     bool error_law_met = false;
     if (f.second_derivative != Real(0) && step <= point(abs(x) / 1024)) {
-      const Real c2 = point(f.second_derivative / (2 * f.derivative));
-      const Real left = use_halley ? Real((c2 * c2 + abs(f.third_derivative / (6 * f.derivative))) * step * step * step)
-                                   : Real(abs(c2) * step * step);
+      const Real third = point(abs(f.third_derivative) + abs(f.fourth_derivative) * step);
+      const Real second = point(abs(f.second_derivative) + third * step);
+      const Real c2 = point(second / abs(2 * f.derivative));
+      const Real left = use_halley ? Real((c2 * c2 + third / abs(6 * f.derivative)) * step * step * step)
+                                   : Real(c2 * step * step);
       error_law_met = comparable_estimate(left) && point(4 * left) <= point(rel * abs(next));
     }
     if (is_finite(next) && (step <= point(rel * abs(x)) || (error_law_met && next >= out.lo && next <= out.hi))) {

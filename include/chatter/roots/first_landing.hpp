@@ -50,6 +50,8 @@ namespace detail {
 template <real_number Real>
 landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
                             const tolerance<Real>& tol, int evaluations) {
+  // xi'''' = -4 pi^2 (xi'' + 2) (flight.hpp), which bounds the drift of xi'' and xi''' over a step.
+  auto fourth = [&](const flight_point<Real>& p) { return Real(-f.constants().four_pi_sq * (p.acceleration + 2)); };
   // Value and slope only, where Newton's step and its proof need no more.
   auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
     if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
@@ -61,9 +63,10 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
       const Real slope = over_s(p.velocity - p.gap_rate);
       if (slope_only) return newton_sample<Real>{p.gap_rate, slope};
       const Real curvature = over_s(p.acceleration - 2 * slope);
-      return newton_sample<Real>{p.gap_rate, slope, curvature, over_s(p.jerk - 3 * curvature)};
+      const Real third = over_s(p.jerk - 3 * curvature);
+      return newton_sample<Real>{p.gap_rate, slope, curvature, third, false, over_s(fourth(p) - 4 * third)};
     }
-    return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk};
+    return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk, false, fourth(p)};
   };
   flight_point<Real> last{};
   auto evaluate = [&](const Real& x) {
