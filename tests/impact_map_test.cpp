@@ -195,6 +195,73 @@ TEST(ImpactMap, BackwardFromALiftOffPhaseFindsTheGrazingFlight) {
   }
 }
 
+// Found by fuzz/fuzz_impact_map.cpp: from a phase with cos 2 pi tau < 0 a large kappa throws the
+// ball up for about kappa / pi periods even from w = 1, and the far-flight bound, which took the
+// worst case cos = 1, never let the walk jump: two evaluations per period (51 million at
+// kappa = 1e8, 1.3 s; hours at 1e12, and the int count overflows). The landings are the walk's.
+TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
+  struct far_case {
+    double kappa;
+    impact_state<double> next, back;  // P(0.6, 1) and P^-1 of that, as the walk found them
+  };
+  // The way back misses (0.6, 1): a flight of s periods moves its landing by about
+  // kappa s / w per unit of start phase, and the start phase is rounded to eps s.
+  for (const far_case& c : {far_case{1e4, {2576.7071080208443, 1711.7631600202353}, {0.59999500255071325, 0.94126272454921045}},
+                            far_case{1e8, {25751812.480140757, 28667659.844678834}, {0.72594045475125313, 20958209.542726576}}}) {
+    const impact_map<double> map(parameters<double>(c.kappa, 0.5));
+    const step_result<double> f = map.forward({0.6, 1.0});
+    EXPECT_EQ(f.what, event::flight);
+    EXPECT_NEAR(f.state.tau, c.next.tau, 4 * eps * c.next.tau) << c.kappa;
+    EXPECT_NEAR(f.state.w, c.next.w, 1e-12 * c.next.w) << c.kappa;
+    EXPECT_LT(f.evaluations, 20) << c.kappa;
+    const step_result<double> b = map.backward(c.next);
+    EXPECT_EQ(b.what, event::flight);
+    EXPECT_NEAR(b.state.tau, c.back.tau, 1e-12) << c.kappa;
+    EXPECT_NEAR(b.state.w, c.back.w, 1e-12 * c.back.w) << c.kappa;
+    EXPECT_LT(b.evaluations, 20) << c.kappa;
+  }
+  const impact_map<double> huge(parameters<double>(1e12, 0.5));
+  EXPECT_LT(huge.forward({0.6, 1.0}).evaluations, 20);
+  EXPECT_LT(huge.forward({0.25, 0.0}).evaluations, 20);  // from rest: the stick rule lifts off at tau_D
+}
+
+// Found by fuzz/fuzz_impact_map.cpp: below 1 / max (5.6e-309) the solver's 1 / s overflowed, so
+// g' = -inf, Newton's step was zero and the first bisection point passed for the root
+// (kappa = 0: flight time 0.75 w, landing velocity 0.5 w); at the smallest subnormal the
+// bracket started at 0 and bisection never came down (w = 4.9e-324 landed after 4e-96).
+TEST(ImpactMap, SubnormalVelocitiesFlyTheirFlightTime) {
+  const impact_map<double> still(parameters<double>(0.0, 0.5));  // xi = w s - s^2: s = w exactly
+  for (const double w : {5.4866389487661859e-310, 1e-320, 1e-300}) {
+    const step_result<double> f = still.forward({0.0, w});
+    EXPECT_NEAR(f.flight_time, w, 1e-9 * w) << w;
+    EXPECT_NEAR(f.state.w, 0.5 * w, 1e-9 * w) << w;
+  }
+  const impact_map<double> map(parameters<double>(1.8, 0.5));
+  const double c = 1 + 1.8 * std::sin(2 * std::acos(-1.0) * 0.3);  // flight time -> w / c as w -> 0
+  const step_result<double> f = map.forward({0.3, 1e-315});  // 27 bits left in w
+  EXPECT_NEAR(f.flight_time * c / 1e-315, 1.0, 1e-6);
+  EXPECT_NEAR(f.state.w / (0.5 * 1e-315), 1.0, 1e-6);
+  const double bottom = std::numeric_limits<double>::denorm_min();
+  const step_result<double> g = map.forward({0.3, bottom});  // one bit: only the scale is right
+  EXPECT_LE(g.flight_time, 4 * bottom);
+  EXPECT_LE(g.state.w, 8 * bottom);
+  EXPECT_LT(g.evaluations, 64);
+}
+
+// Found by fuzz/fuzz_impact_map.cpp (P^-1(P(x)) 2.8e-8 from x): Newton's error law took Halley's
+// constant at the first point only, where xi''' = 0 (cos 2 pi (tau + s) = 0), and accepted a step
+// of 0.09 after 1e4 periods whose error was 2.5e-8; the constants now drift over the step by
+// the next derivative (xi'''' = -4 pi^2 (xi'' + 2)). The reference is the same step in quad.
+TEST(ImpactMap, ALongFlightIsNotAcceptedOnAConstantThatVanishesAtThePoint) {
+  const impact_map<double> map(parameters<double>(1.4, 0.95));
+  const step_result<double> f = map.forward({-3.2, 10752.0});
+  EXPECT_NEAR(f.state.tau, 10748.6622922236777, 64 * eps * f.flight_time);
+  EXPECT_NEAR(f.state.w, 10214.4908501763542, 64 * eps * f.state.w);
+  const step_result<double> b = map.backward(f.state);
+  EXPECT_NEAR(b.state.tau, -3.2, 1e-10);
+  EXPECT_NEAR(b.state.w, 10752.0, 1e-8);
+}
+
 TEST(ImpactMap, RejectsBrokenStates) {
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   EXPECT_THROW(map.forward({0.0, -1.0}), error);

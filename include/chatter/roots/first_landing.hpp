@@ -20,9 +20,10 @@
 // or nearly) is undecided.
 // The walk ends before duration_bound(), past which xi < 0 for certain, and
 // jumps over the pieces where a lower bound of xi is positive.
-#include <cstdint>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "chatter/error.hpp"
 #include "chatter/model/departure.hpp"
@@ -50,16 +51,23 @@ namespace detail {
 template <real_number Real>
 landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
                             const tolerance<Real>& tol, int evaluations) {
+  // xi'''' = -4 pi^2 (xi'' + 2) (flight.hpp), which bounds the drift of xi'' and xi''' over a step.
+  auto fourth = [&](const flight_point<Real>& p) { return Real(-f.constants().four_pi_sq * (p.acceleration + 2)); };
   // Value and slope only, where Newton's step and its proof need no more.
   auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
     if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
+      // 1 / s overflows for s below 1 / max (subnormal flight times in double): then divide, or
+      // g' is infinite, Newton's step zero, and the first point tried passes for the root.
       const Real inverse = Real(1) / x;
-      const Real slope = (p.velocity - p.gap_rate) * inverse;
+      const bool finite_inverse = is_finite(inverse);
+      auto over_s = [&](const Real& v) { return finite_inverse ? Real(v * inverse) : Real(v / x); };
+      const Real slope = over_s(p.velocity - p.gap_rate);
       if (slope_only) return newton_sample<Real>{p.gap_rate, slope};
-      const Real curvature = (p.acceleration - 2 * slope) * inverse;
-      return newton_sample<Real>{p.gap_rate, slope, curvature, (p.jerk - 3 * curvature) * inverse};
+      const Real curvature = over_s(p.acceleration - 2 * slope);
+      const Real third = over_s(p.jerk - 3 * curvature);
+      return newton_sample<Real>{p.gap_rate, slope, curvature, third, false, over_s(fourth(p) - 4 * third)};
     }
-    return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk};
+    return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk, false, fourth(p)};
   };
   flight_point<Real> last{};
   auto evaluate = [&](const Real& x) {
@@ -189,16 +197,18 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   };
   bool concave = pieces.single_piece || pieces.starts_concave;
   Real b = pieces.single_piece ? s_end : pieces.first_end;
-  // High above the table xi(s) >= gap0 + s (v - kappa / pi - s) - kappa / pi^2 > 0 for s in
-  // (far_lo, far_hi): the walk may jump over every piece there (a backward orbit gains a factor
-  // 1 / r in velocity per impact, so its flights soon span thousands of periods; a ball dropped
-  // from high up falls for sqrt(gap0) periods).
+  // High above the table xi(s) >= gap0 + s (v - (kappa / pi) cos theta - s) - kappa / pi^2 > 0 for
+  // s in (far_lo, far_hi), theta the start phase: the walk may jump over every piece there (a
+  // backward orbit gains a factor 1 / r in velocity per impact, so its flights soon span thousands
+  // of periods; a ball dropped from high up falls for sqrt(gap0) periods). The drift term keeps its
+  // sign: with cos theta < 0 and a large kappa the ball rises for about kappa / pi periods even
+  // from w = 0, and the worst case cos theta = 1 would walk all those pieces.
   Real far_lo(0);
   Real far_hi(0);
   {
     using std::sqrt;
-    const Real p = v0 - f.constants().kappa_over_pi;
-    if (from_impact ? p > Real(8) : gap_a > Real(16)) {
+    const Real p = v0 - f.constants().kappa_over_pi * f.cos_start();
+    if (p > Real(8) || gap_a > Real(16)) {
       const Real disc = p * p + 4 * (gap_a - 2 * f.constants().kappa_over_two_pi_sq);
       if (disc > Real(0)) {
         far_lo = max(Real(0), Real((p - sqrt(disc)) / 2));
@@ -213,7 +223,12 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
   auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
     // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
-    const Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
+    Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
+    if constexpr (std::numeric_limits<Real>::has_denorm == std::denorm_present) {
+      // Near the smallest subnormal v0 / (1 + kappa) rounds to 0, and bisection from 0 halves
+      // its way down from b: hundreds of steps, and no root (w = 4.9e-324 landed after 4e-96).
+      if (!(lo > Real(0))) lo = std::numeric_limits<Real>::denorm_min();
+    }
     const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
     const Real guess = c0 > Real(0) ? Real(v0 / c0) : fallback_guess;
     return detail::solve_landing(f, lo, b_, true, guess, tol, evaluations);
