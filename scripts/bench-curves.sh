@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Wall time and peak memory of the curve analyses (issue 5, point 8), one /usr/bin/time -v run
+# Wall time and peak memory of the curve analyses, one /usr/bin/time -v run
 # each on the Release build, output to /dev/null:
 #   - the K = 10 discontinuity sets B^k, F^k at kappa = 1.25 (Fig. 14), 2 threads and 1 thread;
 #   - the same with the invariant manifold (50 levels) and all crossings;
