@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "chatter/analysis/brute_force.hpp"
 #include "chatter/real_types.hpp"
@@ -148,6 +149,17 @@ TEST(PeriodicOrbits, NewtonRefusesNonsense) {
   const impact_map<double> map(parameters<double>(1.0, 0.8));
   EXPECT_THROW(find_periodic_orbit(map, {0.3, 1.0}, 0, 1), error);
   EXPECT_THROW(find_periodic_orbit(map, {0.3, 1.0}, 1, -1), error);
+}
+
+TEST(PeriodicOrbits, NewtonNamesTheStepThatIsNoFlight) {
+  // At tau = 1e300 double has no phase left: the flight cannot be resolved and escapes.
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  try {
+    find_periodic_orbit(map, {1e300, 1.0}, 1, 1);
+    FAIL() << "no error";
+  } catch (const error& e) {
+    EXPECT_NE(std::string(e.what()).find("impact 1 of Newton's iterate 1 ends in escape"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

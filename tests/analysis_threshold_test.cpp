@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "chatter/analysis/lambda_map.hpp"
 #include "chatter/chatter.hpp"
 
@@ -100,6 +102,27 @@ TEST(Threshold, CurveEnds) {
   EXPECT_NEAR(kappa_hat<double>(0.05).estimate(), 2.7442046892666514, 1e-13);
   EXPECT_NEAR(kappa_hat<double>(0.95).estimate(), 1.0627755867345551, 1e-13);
   EXPECT_THROW(kappa_hat<double>(1.0), error);
+}
+
+TEST(Threshold, BelowTheScansStartItLooksNearerOne) {
+  // kappa_hat(0.99) = 1.01549588006478186778539380145893 (kappa_hat<quad>) lies below the scan's
+  // first point 1 + 1/64; the scan halves the distance to 1 and brackets it there.
+  const threshold_bracket<double> b = kappa_hat<double>(0.99);
+  EXPECT_LT(b.above, 1 + 1.0 / 64);
+  EXPECT_NEAR(b.estimate(), 1.0154958800647819, 1e-13);
+  EXPECT_EQ(detachment_side(b.below, 0.99), threshold_side::below);
+  EXPECT_EQ(detachment_side(b.above, 0.99), threshold_side::above);
+}
+
+TEST(Threshold, AnUndecidedKappaIsNamed) {
+  // At r = 1 - 1e-16 the chattering outlasts the impact budget at every kappa the scan tries.
+  try {
+    kappa_hat<double>(0.9999999999999999);
+    FAIL() << "no error";
+  } catch (const error& e) {
+    EXPECT_NE(std::string(e.what()).find("kappa = 1.0000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("undecided"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

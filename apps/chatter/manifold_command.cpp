@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,16 @@
 #include "output_file.hpp"
 
 namespace chatter::cli {
+namespace {
+
+// 2^e to two significant digits ("1.5e-151"), for exponents beyond any floating type's range.
+std::string power_of_two_text(int e) {
+  const double decimal = e * std::log10(2.0);
+  const double exponent = std::floor(decimal);
+  return fmt::format("{:.1f}e{}", std::pow(10.0, decimal - exponent), static_cast<long long>(exponent));
+}
+
+}  // namespace
 
 void setup_manifold(CLI::App& app, manifold_options& o) {
   add_kappa(app, o.kappa, "Peak table acceleration in units of g, > 1")->required();
@@ -41,8 +52,12 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
     s.tracking = setup.tracking;
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     const impact_map<Real> map(p);
-    if (!(s.seed_distance > Real(0) && s.seed_distance <= Real(1) / 10)) {
-      throw error("--seed-distance '" + o.seed_distance + "': must lie in (0, 0.1]");
+    const int e = min_seed_distance_exponent<Real>();
+    using std::ldexp;
+    if (!(s.seed_distance >= ldexp(Real(1), e) && s.seed_distance <= Real(1) / 10)) {
+      throw error(fmt::format("--seed-distance '{}': must lie in [2^{} (about {}), 0.1] at --precision {}: the manifold's "
+                              "points have w ~ d^2, which must be a normal number",
+                              o.seed_distance, e, power_of_two_text(e), o.precision));
     }
     const tracked_curve<Real> c = invariant_manifold(map, s);
     std::string text = "branch,sigma,level,tau,phase,w\n";

@@ -60,8 +60,14 @@ void run_periodic(const periodic_options& o, std::ostream& out) {
     const int m = whole(m_text, "--orbit", 0, 1000000);
     const auto [tau_text, w_text] = split_two(o.from, ',', "--from");
     const impact_map<double> map(parameters<double>(parse_kappa<double>(o.kappa), r));
-    const periodic_orbit<double> orbit = find_periodic_orbit(
-        map, {parse_option<double>("--from", tau_text), parse_velocity<double>("--from", w_text)}, p, m);
+    const impact_state<double> from{parse_option<double>("--from", tau_text), parse_velocity<double>("--from", w_text)};
+    const periodic_orbit<double> orbit = [&] {
+      try {
+        return find_periodic_orbit(map, from, p, m);
+      } catch (const error& e) {
+        throw error("--orbit " + o.orbit + " --from '" + o.from + "': " + e.what());
+      }
+    }();
     text = "tau,w,impacts,periods,mu1_re,mu1_im,mu2_re,mu2_im,residual,iterations\n";
     text += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_real(orbit.x.tau), format_real(orbit.x.w), p, m,
                         format_real(orbit.multipliers[0].real()), format_real(orbit.multipliers[0].imag()),

@@ -62,6 +62,17 @@ std::pair<std::string, int> common_prefix(const std::string& a, const std::strin
   return {prefix, digits};
 }
 
+// f() for one point r of the --r grid; its error names the option's text and the point.
+template <class F>
+auto at_r(const std::string& text, std::int64_t points, double r, F&& f) {
+  try {
+    return f();
+  } catch (const error& e) {
+    throw error(points == 1 ? fmt::format("--r '{}': {}", text, e.what())
+                            : fmt::format("--r '{}' at r = {}: {}", text, r, e.what()));
+  }
+}
+
 template <real_number Real>
 void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out) {
   const linear_grid<Real> grid =
@@ -83,7 +94,8 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       grid.n, grid.n > 1 ? thread_count(o.threads) : 1U,
       [&](std::int64_t i) {
         const precision_scope<Real> worker(digits10);
-        brackets[static_cast<std::size_t>(i)] = kappa_hat<Real>(grid[i], bits);
+        brackets[static_cast<std::size_t>(i)] =
+            at_r(o.r, grid.n, static_cast<double>(grid[i]), [&] { return kappa_hat<Real>(grid[i], bits); });
       },
       [&](std::int64_t done) { bar.update(done, grid.n); });
   std::string text = "r,kappa_hat,digits,below,above,evaluations\n";
@@ -130,7 +142,9 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   parallel_for(
       n, n > 1 ? thread_count(o.threads) : 1U,
       [&](std::int64_t i) {
-        results[static_cast<std::size_t>(i)] = proven_kappa_hat(grid[static_cast<std::size_t>(i)], digits, o.max_digits);
+        const decimal_parameter& r = grid[static_cast<std::size_t>(i)];
+        results[static_cast<std::size_t>(i)] =
+            at_r(o.r, n, r.estimate(), [&] { return proven_kappa_hat(r, digits, o.max_digits); });
       },
       [&](std::int64_t done) { bar.update(done, n); });
   std::string text = "r,kappa_hat,digits,below,above,evaluations,proven\n";

@@ -172,6 +172,16 @@ TEST(InvariantManifold, TheSeedDistanceDoesNotMatter) {
   }
 }
 
+TEST(InvariantManifold, TheSeedDistanceKeepsWNormal) {
+  // w ~ d0^2: the smallest d0 is 2^-501 in double (d0^2 = 2^-1002, 2^20 above the smallest normal).
+  EXPECT_EQ(min_seed_distance_exponent<double>(), -501);
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const manifold_parameterisation<double> at_the_limit(map, std::ldexp(1.0, -501));
+  EXPECT_GT(at_the_limit(-0.5)->w, 0.0);
+  EXPECT_THROW(manifold_parameterisation<double>(map, std::ldexp(1.0, -502)), error);
+  EXPECT_THROW(manifold_parameterisation<double>(map, 1e-320), error);
+}
+
 TEST(InvariantManifold, TheLocalManifoldIsThirdOrder) {
   // Reference: the manifold grown from 40 levels further in, d = 1e-3 (1 - Theta)^40 = 4.7e-6,
   // contracted towards the manifold by 40 backward steps. The local manifold

@@ -38,4 +38,8 @@ awk -F, '$1 == 1 && $2 == 1 { n++; if ($3 > 0.273 && $3 < 0.2738 && $4 > 0.807 &
 [ "$(cut -d, -f1 "$tmp/d.csv" | sort -u | tr '\n' ' ')" = "B F set " ] && pass || fail "discontinuity sets column"
 "$chatter" discontinuity --kappa 1.25 --r 0.8 --k 10 --threads 1 2>/dev/null | cmp -s - "$tmp/d.csv" && pass || fail "discontinuity depends on threads"
 
+expect_error_saying "manifold seed distance subnormal" "--seed-distance '1e-320': must lie in \\[2^-501 (about 1.5e-151), 0.1\\] at --precision double" "" \
+  manifold --kappa 1.8 --r 0.8 --seed-distance 1e-320
+expect_error_saying "manifold seed distance in quad" "2^-8181 (about" "" manifold --kappa 1.8 --r 0.8 --seed-distance 1e-2500 --precision quad
+
 finish

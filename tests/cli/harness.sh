@@ -25,3 +25,13 @@ expect_error() {
   if [ "$lines" -ne 1 ] || ! grep -q '^error: ' "$tmp/err"; then fail "$what: stderr is not one error line: $(cat "$tmp/err")"; return; fi
   pass
 }
+
+# expect_error_saying "description" "pattern" "stdin" args...: expect_error, and the line matches
+# the (grep) pattern, which names the value and the rule.
+expect_error_saying() {
+  local what=$1 pattern=$2 before=$failed
+  shift 2
+  expect_error "$what" "$@"
+  [ "$failed" -eq "$before" ] || return
+  grep -q -- "$pattern" "$tmp/err" || { passed=$((passed - 1)); fail "$what: $(cat "$tmp/err")"; }
+}

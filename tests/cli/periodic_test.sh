@@ -18,4 +18,7 @@ expect_error "simulate t0 nan" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --t0 na
 p2=$("$chatter" periodic --r 0.8 --kappa 1.0908 --orbit 2:2 --from 0.745,0.879 | tail -1)
 [ "$(echo "$p2" | cut -d, -f1 | cut -c1-8)" = "0.744877" ] && pass || fail "period-2 orbit: $p2"
 
+expect_error_saying "periodic orbit from a start without phase" "--from '1e300,1': .*ends in escape, not in a flight" "" \
+  periodic --r 0.8 --kappa 1.8 --orbit 1:1 --from 1e300,1
+
 finish

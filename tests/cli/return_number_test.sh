@@ -29,4 +29,12 @@ grep -q "converged in quad,mpfr:60: 1 (100.0%)" "$tmp/err" && pass || fail "retu
 rn=$("$chatter" return-number --r 0.8 --kappa 1.4 2>/dev/null | tail -1)
 [ "$(echo "$rn" | cut -d, -f2,3,4,8)" = "43,returned,0,stopped" ] && pass || fail "return-number double,quad at 1.4: $rn"
 
+# Near r = 1 kappa_hat comes close to 1, below the scan's start; nearer still, no kappa is decided.
+t=$("$chatter" threshold --r 0.99 --precision double | tail -1)
+[ "$(echo "$t" | cut -d, -f2 | cut -c1-8)" = "1.015495" ] && pass || fail "threshold below the scan's start: $t"
+expect_error_saying "threshold r near 1" "^error: --r '0.9999999999999999': .*kappa = 1.0000.* is undecided" "" \
+  threshold --r 0.9999999999999999 --precision double
+expect_error_saying "threshold grid point near 1" "--r '0.98:0.9999999999999999:3' at r = 0.9999999999999999: " "" \
+  threshold --r 0.98:0.9999999999999999:3 --precision double
+
 finish

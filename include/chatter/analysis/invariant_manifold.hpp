@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "chatter/analysis/curve_tracker.hpp"
@@ -43,6 +44,13 @@ struct manifold_settings {
   tracking_settings tracking;
 };
 
+// d0 >= 2^min_seed_distance_exponent: the local manifold's points have w ~ d0^2, and the fit
+// divides by d0, so d0^2 must be a normal number of the type, with 2^10 to spare.
+template <real_number Real>
+constexpr int min_seed_distance_exponent() {
+  return (std::numeric_limits<Real>::min_exponent - 1) / 2 + 10;
+}
+
 // The manifold's point at parameter sigma (see above); empty where P^-k rests or escapes.
 template <real_number Real>
 class manifold_parameterisation {
@@ -50,8 +58,10 @@ class manifold_parameterisation {
   manifold_parameterisation(const impact_map<Real>& map, const Real& seed_distance, int inner_levels = 0)
       : map_(map), lambda_(lambda_fixed_point(map.params().r())),
         contraction_(Real(1) - lambda_theta(lambda_)), seed_distance_(seed_distance), inner_levels_(inner_levels) {
-    if (!(seed_distance > Real(0) && seed_distance < map.phases().sticking_length)) {
-      throw error("invariant manifold: the seed distance must lie in (0, length of the sticking phase)");
+    using std::ldexp;
+    if (!(seed_distance >= ldexp(Real(1), min_seed_distance_exponent<Real>()) &&
+          seed_distance < map.phases().sticking_length)) {
+      throw error("invariant manifold: the seed distance must lie in [2^min_seed_distance_exponent, length of the sticking phase)");
     }
     if (inner_levels < 0) throw error("invariant manifold: inner levels must be >= 0");
     fit_local_manifold();

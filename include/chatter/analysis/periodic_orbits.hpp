@@ -20,6 +20,7 @@
 #include <complex>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "chatter/error.hpp"
@@ -148,8 +149,13 @@ periodic_orbit<Real> find_periodic_orbit(const impact_map<Real>& map, impact_sta
     matrix2<Real> product{{{Real(1), Real(0)}, {Real(0), Real(1)}}};
     impact_state<Real> y = x;
     for (int k = 0; k < p; ++k) {
+      const step_result<Real> step = map.forward(y);
+      if (step.what != event::flight) {
+        throw error("periodic orbit: impact " + std::to_string(k + 1) + " of Newton's iterate " + std::to_string(it) +
+                    " ends in " + std::string(to_string(step.what)) + ", not in a flight; the method needs p flights (start nearer the orbit)");
+      }
       product = multiply(jacobian(map, y), product);
-      y = map.forward(y).state;
+      y = step.state;
     }
     const Real f0 = y.tau - x.tau - Real(m);
     const Real f1 = y.w - x.w;

@@ -22,6 +22,9 @@
 // and the bisection stops there.
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
+#include <string>
 #include <string_view>
 
 #include "chatter/analysis/chattering_region.hpp"
@@ -109,9 +112,19 @@ threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> 
   return b;
 }
 
+// A kappa in an error message (to double's digits: the scan's points are dyadic).
+template <real_number Real>
+std::string kappa_text(const Real& kappa) {
+  std::ostringstream text;
+  text << std::setprecision(17) << static_cast<double>(point_estimate(kappa));
+  return text.str();
+}
+
 // kappa_hat(r) by bisection of detachment_side: the first change from below to above on the
-// scan grid, then halving to a relative width of 2^-bits (default: the type's bits - 8).
-// Throws chatter::error if the scan finds no change or meets an undecided kappa.
+// scan grid, then halving to a relative width of 2^-bits (default: the type's bits - 8). Where
+// kappa_hat lies below the scan's start (r near 1, where kappa_hat - 1 is about 1.4 (1 - r)),
+// the scan looks between 1 and its start, halving the distance to 1. Throws chatter::error,
+// naming the kappa, if the scan finds no change or meets an undecided kappa.
 template <real_number Real>
 threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Real> scan = {}) {
   if (!parameters<Real>::valid_r(r)) throw error(std::string("threshold: ") + parameters<Real>::r_rule);
@@ -119,17 +132,30 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
   int evaluations = 0;
   auto side = [&](const Real& kappa) {
     ++evaluations;
-    return detachment_side(kappa, r);
+    const threshold_side s = detachment_side(kappa, r);
+    if (s == threshold_side::undecided) {
+      throw error("threshold: kappa = " + kappa_text(kappa) +
+                  " is undecided: the detachment trajectory neither rests nor passes tau_D + 1 within " +
+                  std::to_string(threshold_impact_budget) + " impacts or the precision");
+    }
+    return s;
   };
+  using std::ldexp;
+  const Real closest_to_one = Real(1) + ldexp(Real(1), 16 - precision_bits<Real>());
   Real lo = scan.first;
-  if (side(lo) != threshold_side::below) throw error("threshold: the detachment trajectory does not rest at the scan's start");
   Real hi = lo;
+  if (side(lo) == threshold_side::above) {
+    do {
+      hi = lo;
+      lo = point_estimate(Real(1 + (lo - 1) / 2));
+      if (lo < closest_to_one) throw error("threshold: the detachment trajectory rests at no kappa above 1 that the scan tries");
+    } while (side(lo) == threshold_side::above);
+    return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits);
+  }
   for (;;) {
     hi = lo + scan.step;
-    if (hi > scan.last) throw error("threshold: no change of side up to the scan's end");
-    const threshold_side s = side(hi);
-    if (s == threshold_side::above) break;
-    if (s == threshold_side::undecided) throw error("threshold: undecided kappa on the scan grid");
+    if (hi > scan.last) throw error("threshold: no change of side up to kappa = " + kappa_text(scan.last));
+    if (side(hi) == threshold_side::above) break;
     lo = hi;
   }
   return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits);
