@@ -153,10 +153,11 @@ parameters<Real> parse_parameters(const std::string& kappa_text, const std::stri
   return parameters<Real>(parse_kappa<Real>(kappa_text), parse_r<Real>(r_text));
 }
 
-// A velocity: finite and >= 0.
+// A velocity: finite and >= 0 as typed (is_negative_decimal).
 template <real_number Real>
 Real parse_velocity(std::string_view option, const std::string& text) {
-  return parse_checked<Real>(option, text, [](const Real& w) { return !(w < Real(0)); }, "w must be >= 0");
+  return parse_checked<Real>(
+      option, text, [&](const Real& w) { return !(w < Real(0)) && !is_negative_decimal(text); }, "w must be >= 0");
 }
 
 // One value, or with a ':' a grid A:B:N (N at most max_points), both ends checked by `valid`.

@@ -183,7 +183,7 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
   const double t_end = positive("--t-end", o.t_end);
   // Beyond these a flight spans more than 1e6 periods, where double no longer resolves the phase.
-  const double x0 = parse_checked<double>("--x0", o.x0, [](double x) { return x >= 0 && x <= 1e12; },
+  const double x0 = parse_checked<double>("--x0", o.x0, [&](double x) { return x >= 0 && x <= 1e12 && !is_negative_decimal(o.x0); },
                                           "the initial gap must lie in [0, 1e12]");
   const double v0 = parse_checked<double>("--v0", o.v0, [](double v) { return std::abs(v) <= 1e6; },
                                           "the initial velocity must lie in [-1e6, 1e6]");

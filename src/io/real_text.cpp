@@ -37,6 +37,15 @@ bool is_decimal_syntax(std::string_view t) {
   return i == t.size();
 }
 
+bool is_negative_decimal(std::string_view text) {
+  if (text.empty() || text.front() != '-') return false;
+  for (const char ch : text.substr(1)) {
+    if (ch == 'e' || ch == 'E') break;
+    if (ch >= '1' && ch <= '9') return true;
+  }
+  return false;
+}
+
 namespace {
 
 void check_syntax(std::string_view text) {

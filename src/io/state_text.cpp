@@ -46,22 +46,6 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
-namespace {
-
-// Whether decimal text names a value below zero: a '-' before a mantissa with a nonzero digit.
-// The rule w >= 0 is on the number as typed, so '-1e-400' is refused in every precision
-// although it rounds to -0 in double (and '-1e-5000' in quad).
-bool negative_decimal(std::string_view text) {
-  if (text.empty() || text.front() != '-') return false;
-  for (const char ch : text.substr(1)) {
-    if (ch == 'e' || ch == 'E') break;
-    if (ch >= '1' && ch <= '9') return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 template <real_number Real>
 std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lines) {
   std::vector<impact_state<Real>> states;
@@ -86,7 +70,7 @@ std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lin
     };
     const Real tau = value("tau", line.substr(0, comma));
     const Real w = value("w", line.substr(comma + 1));
-    if (w < Real(0) || negative_decimal(trim(line.substr(comma + 1)))) throw error(where + ": w '" + std::string(trim(line.substr(comma + 1))) + "': w must be >= 0");
+    if (w < Real(0) || is_negative_decimal(trim(line.substr(comma + 1)))) throw error(where + ": w '" + std::string(trim(line.substr(comma + 1))) + "': w must be >= 0");
     states.push_back({tau, w});
   }
   return states;

@@ -21,6 +21,12 @@ expect_error "missing r" "0,1\n" map --kappa 1.1
 expect_error "no subcommand" ""
 expect_error "orbit nan w" "" orbit --kappa 1.1 --r 0.8 --w nan -n 3
 expect_error "orbit negative w" "" orbit --kappa 1.1 --r 0.8 --w -0.5 -n 3
+# w >= 0 as typed: '-1e-400' is -0 in double but negative all the same, in every precision.
+for precision in double quad; do
+  expect_error_saying "orbit w -1e-400 in $precision" "--w '-1e-400': w must be >= 0" "" \
+    orbit --kappa 1.1 --r 0.8 --w -1e-400 -n 3 --precision "$precision"
+done
+"$chatter" orbit --kappa 1.1 --r 0.8 --w -0 -n 1 >/dev/null && pass || fail "orbit --w -0 is w = 0"
 expect_error "orbit n = 0" "" orbit --kappa 1.1 --r 0.8 -n 0
 expect_error "orbit n not a number" "" orbit --kappa 1.1 --r 0.8 -n many
 expect_error "orbit bad tau" "" orbit --kappa 1.1 --r 0.8 --tau 1e999 -n 3

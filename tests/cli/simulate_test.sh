@@ -6,6 +6,7 @@ set -u
 # simulate: bad input, files written whole or not at all, summaries.
 expect_error "simulate t-end 0" "" simulate --kappa 1.4 --r 0.8 --t-end 0
 expect_error "simulate negative x0" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --x0 -1
+expect_error_saying "simulate x0 negative as typed" "--x0 '-1e-400'" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --x0 -1e-400
 expect_error "simulate h nan" "" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 5 --h nan
 expect_error "simulate h negative" "" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 5 --h -1e-3
 expect_error "simulate too many steps" "" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 1e9 --h 1e-9

@@ -14,6 +14,16 @@ TEST(RealText, DecimalSyntax) {
     EXPECT_FALSE(is_decimal_syntax(bad)) << bad;
 }
 
+TEST(RealText, NegativeAsTyped) {
+  EXPECT_TRUE(is_negative_decimal("-1e-400"));  // rounds to -0 in double, negative all the same
+  EXPECT_TRUE(is_negative_decimal("-0.0001"));
+  EXPECT_TRUE(is_negative_decimal("-.5e3"));
+  EXPECT_FALSE(is_negative_decimal("-0"));
+  EXPECT_FALSE(is_negative_decimal("-0.000e-7"));  // the exponent's digits do not count
+  EXPECT_FALSE(is_negative_decimal("1e-400"));
+  EXPECT_FALSE(is_negative_decimal(""));
+}
+
 TEST(RealText, ParsesEachPrecisionFromTheText) {
   EXPECT_EQ(parse_real<double>("0.1"), 0.1);
   EXPECT_EQ(parse_real<double>("+2"), 2.0);

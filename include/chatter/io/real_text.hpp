@@ -22,4 +22,9 @@ std::string format_real(const Real& x);
 // Whether text has the decimal syntax above.
 bool is_decimal_syntax(std::string_view text);
 
+// Whether decimal text names a value below zero: a '-' before a mantissa with a nonzero digit.
+// Rules such as w >= 0 hold for the number as typed: '-1e-400' is negative in every precision,
+// although double rounds it to -0 (and quad '-1e-5000').
+bool is_negative_decimal(std::string_view text);
+
 }  // namespace chatter
