@@ -9,6 +9,7 @@
 #include "chatter/analysis/invariant_manifold.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace chatter::cli {
 namespace {
@@ -59,7 +60,10 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
                               "points have w ~ d^2, which must be a normal number",
                               o.seed_distance, e, power_of_two_text(e), o.precision));
     }
+    progress_bar bar("manifold");
+    s.tracking.progress = [&](double fraction) { bar.update_fraction(fraction); };
     const tracked_curve<Real> c = invariant_manifold(map, s);
+    bar.finish();
     std::string text = "branch,sigma,level,tau,phase,w\n";
     for (std::size_t b = 0; b < c.branches.size(); ++b) {
       for (const curve_point<Real>& q : c.branches[b]) {

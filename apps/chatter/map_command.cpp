@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <istream>
 #include <memory>
 #include <ostream>
@@ -9,6 +10,7 @@
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace chatter::cli {
 
@@ -32,7 +34,11 @@ void run_map(const map_options& o, std::istream& in, std::ostream& out) {
     const std::vector<impact_state<Real>> states = parse_states<Real>(read_lines(in));
     std::vector<double> x0, w0, x1, w1;
     std::string text = o.inverse ? "tau,w,tau_prev,w_prev,event\n" : "tau,w,tau_next,w_next,event\n";
-    for (const impact_state<Real>& x : states) {
+    progress_bar bar(o.inverse ? "map --inverse" : "map");
+    const auto total = static_cast<std::int64_t>(states.size());
+    for (std::int64_t i = 0; i < total; ++i) {
+      if (i % 4096 == 0) bar.update(i, total);
+      const impact_state<Real>& x = states[static_cast<std::size_t>(i)];
       const step_result<Real> r = o.inverse ? map.backward(x) : map.forward(x);
       text += fmt::format("{},{},{},{},{}\n", format_real(x.tau), format_real(x.w), format_real(r.state.tau),
                           format_real(r.state.w), to_string(r.what));
@@ -43,6 +49,8 @@ void run_map(const map_options& o, std::istream& in, std::ostream& out) {
         w1.push_back(static_cast<double>(r.state.w));
       }
     }
+    bar.update(total, total);
+    bar.finish();
     if (figure_file) {
       double top = 0;
       for (double w : w0) top = std::max(top, w);

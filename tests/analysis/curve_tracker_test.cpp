@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "chatter/analysis/curve_crossings.hpp"
 
@@ -33,6 +36,18 @@ TEST(CurveTracker, ACircleIsOneBranchWithinTheStepAndAngle) {
   EXPECT_GE(c.points(), 1.885 / t.max_step);
   EXPECT_LE(c.points(), 2 * 1.885 / t.max_step + 8);
   EXPECT_LE(c.evaluations, 2 * c.points() + 8);
+}
+
+TEST(CurveTracker, ReportsTheFractionOfTheParameterTracked) {
+  auto line = [](double s) -> point { return impact_state<double>{s, 0.5}; };
+  tracking_settings t;
+  std::vector<double> reported;
+  t.progress = [&](double fraction) { reported.push_back(fraction); };
+  const tracked_curve<double> c = track_curve<double>(line, 2.0, 3.0, {}, t);
+  ASSERT_EQ(static_cast<std::int64_t>(reported.size()), c.points() - 1);  // every point but the first
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GT(reported.front(), 0.0);
+  EXPECT_DOUBLE_EQ(reported.back(), 1.0);
 }
 
 TEST(CurveTracker, NoiseEndsAtTheEvaluationBudgetInsteadOfRefiningForever) {

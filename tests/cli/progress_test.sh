@@ -11,6 +11,18 @@ if command -v script >/dev/null; then
 else
   echo "script(1) missing: the terminal case is not checked"
 fi
+# Work measured by a fraction (a curve's parameter) and by a count of input states.
+long_manifold="$chatter manifold --kappa 1.8 --r 0.8 --levels 100 --precision long-double"
+awk 'BEGIN { print "tau,w"; for (i = 0; i < 80000; i++) printf "%.6f,%.6f\n", (i * 0.618034) % 1, (i * 0.414214) % 3 }' >"$tmp/states.csv"
+long_map="$chatter map --kappa 1.8 --r 0.8 --precision quad"
+if command -v script >/dev/null; then
+  script -qc "$long_manifold >/dev/null" /dev/null | tr '\r' '\n' >"$tmp/tty"
+  grep -q '^manifold \[#*.*%' "$tmp/tty" && grep -q '^manifold: .* branches' "$tmp/tty" && pass || fail "manifold on a terminal: $(head -c 300 "$tmp/tty")"
+  script -qc "$long_map <$tmp/states.csv >/dev/null" /dev/null | tr '\r' '\n' >"$tmp/tty"
+  grep -q '^map \[#*.*/80000' "$tmp/tty" && pass || fail "map on a terminal: $(head -c 300 "$tmp/tty")"
+fi
+$long_manifold 2>"$tmp/err" >/dev/null
+[ "$(wc -l <"$tmp/err")" -eq 1 ] && pass || fail "manifold in a log: $(head -c 200 "$tmp/err")"
 $long_orbit 2>"$tmp/err" >/dev/null
 [ ! -s "$tmp/err" ] && pass || fail "progress in a log: $(head -c 200 "$tmp/err")"
 

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -46,6 +47,8 @@ struct tracking_settings {
   // for the seed, say) is refined without emitting points; beyond this many calls it stops too.
   std::int64_t max_evaluations = 4'000'000;
   bool first_branch_only = false;  // stop at the first break (the border of a region, say)
+  // Optional: called with the fraction of [s0, s1] tracked so far, as points are emitted.
+  std::function<void(double)> progress;
 };
 
 template <real_number Real>
@@ -84,6 +87,8 @@ class curve_tracker {
     if (!(settings_.max_step > 0 && settings_.min_step > 0 && settings_.max_angle > 0)) {
       throw error("curve tracker: steps and angle must be positive");
     }
+    s0_ = s0;
+    s1_ = s1;
     sample a = evaluate(s0);
     start_with(a);
     for (int i = 1; i < settings_.initial_points; ++i) {
@@ -153,6 +158,7 @@ class curve_tracker {
     if (current_.empty() || !(current_.back().s < b.s)) return start_with(b);
     current_.push_back({b.s, *b.x});
     if (++emitted_ >= settings_.max_points) curve_.truncated = true;
+    if (settings_.progress) settings_.progress(static_cast<double>((b.s - s0_) / (s1_ - s0_)));
   }
 
   // Emits the points of (a, b], refined; a has been emitted (or is missing).
@@ -196,6 +202,7 @@ class curve_tracker {
   std::vector<curve_point<Real>> current_;
   std::int64_t emitted_ = 0;
   bool done_ = false;
+  Real s0_{}, s1_{};
 };
 
 }  // namespace detail
