@@ -10,6 +10,9 @@ option(CHATTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # libFuzzer targets (fuzz/, scripts/fuzz.sh): everything is built with ASan and UBSan and the
 # coverage instrumentation libFuzzer needs, the library included, so it needs clang.
 option(CHATTER_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything that links chatter (the
+# `sanitize` preset); any undefined behaviour ends the program, so a test that meets it fails.
+option(CHATTER_SANITIZE "Build with ASan and UBSan" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,10 +34,19 @@ if(CHATTER_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "CHATTER_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # Every undefined behaviour ends the run, so that libFuzzer records it as a crash.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
+  # Coverage for libFuzzer on every object; the sanitizers come with chatter::sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link -g)
+endif()
+
+# The sanitizers' flags are usage requirements of the library, exported with it: a program that
+# links an instrumented libchatter (a find_package consumer included) is instrumented and linked
+# with the sanitizers' runtime too.
+add_library(chatter_sanitizers INTERFACE)
+set_target_properties(chatter_sanitizers PROPERTIES EXPORT_NAME sanitizers)
+if(CHATTER_SANITIZE OR CHATTER_FUZZ)
+  target_compile_options(chatter_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer)
+  target_link_options(chatter_sanitizers INTERFACE -fsanitize=address,undefined)
 endif()
 
 add_library(chatter_warnings INTERFACE)
@@ -54,13 +66,14 @@ add_library(chatter
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
   src/io/real_text.cpp
-  src/io/state_text.cpp)
+  src/io/state_text.cpp
+  src/sweep/thread_caches.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(chatter PUBLIC cxx_std_20)
-target_link_libraries(chatter PUBLIC Boost::headers Arb::Arb MPFR::MPFR Quadmath::Quadmath PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
+target_link_libraries(chatter PUBLIC Boost::headers Arb::Arb MPFR::MPFR Quadmath::Quadmath chatter_sanitizers PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
 
 if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
   add_subdirectory(plot)
@@ -89,7 +102,7 @@ endif()
 
 # Install and export, so that find_package(chatter) works for consumers.
 include(CMakePackageConfigHelpers)
-install(TARGETS chatter EXPORT chatterTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS chatter chatter_sanitizers EXPORT chatterTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES cmake/FindArb.cmake cmake/FindMPFR.cmake cmake/FindQuadmath.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
 install(EXPORT chatterTargets NAMESPACE chatter:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)

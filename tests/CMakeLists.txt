@@ -6,7 +6,7 @@ function(chatter_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE chatter::chatter GTest::gtest_main chatter_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 chatter_test(model_tests model/phase_test.cpp model/flight_test.cpp model/parameters_test.cpp)
@@ -32,7 +32,9 @@ foreach(name bad_input options outputs limits progress write_error interrupt ver
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
 add_test(NAME consumer.find_package
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 ${CMAKE_CXX_COMPILER})
+set_tests_properties(consumer.find_package PROPERTIES LABELS consumer)
 add_subdirectory(siconos)
 chatter_test(plot_tests plot/figure_test.cpp)
 target_link_libraries(plot_tests PRIVATE chatter::plot)

@@ -233,7 +233,9 @@ void run_proven(const return_number_options& o, std::ostream& out) {
 void run_return_number(const return_number_options& o, std::ostream& out, const CLI::App& app) {
   reject_if_given(app, "--max-digits", o.precision != "auto", "the ladder's limit needs --precision auto");
   if (o.precision == "auto") return run_proven(o, out);
-  const auto [low, high] = parse_precision_pair("--precision", o.precision);
+  const auto pair = parse_precision_pair("--precision", o.precision);
+  const precision_choice& low = pair.first;
+  const precision_choice& high = pair.second;  // not a structured binding: lambdas capture it (clang 14)
   const precision_scope<mpfr_dynamic> scope(high.name == "mpfr" ? high.digits10 : 50U);
   with_precision<true>(low, [&]<class Low>() {
     with_precision<true>(high, [&]<class High>() {

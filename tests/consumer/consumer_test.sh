@@ -3,10 +3,12 @@
 set -euo pipefail
 build=$1
 source=$2
+compiler=$3  # the one that built the library (its sanitizer runtime, if any, must match)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
-cmake -S "$source" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$source" -B "$tmp/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$compiler" >/dev/null
 cmake --build "$tmp/build" >/dev/null
 out=$("$tmp/build/consumer")
 case "$out" in

@@ -12,6 +12,7 @@ if(SICONOS_INCLUDE_DIR AND SICONOS_KERNEL_LIBRARY AND SICONOS_NUMERICS_LIBRARY)
   set_target_properties(siconos_ball PROPERTIES CXX_STANDARD 17)  # Siconos 4.4 headers use allocator::construct
   add_test(NAME siconos.moreau_agrees
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh $<TARGET_FILE:chatter_cli> $<TARGET_FILE:siconos_ball>)
+  set_tests_properties(siconos.moreau_agrees PROPERTIES LABELS siconos)
 else()
   message(STATUS "Siconos not found: the Moreau cross-check is not built")
 endif()

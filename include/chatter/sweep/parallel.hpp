@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "chatter/sweep/thread_caches.hpp"
+
 namespace chatter {
 
 // Threads to use: `requested` if positive, else all the hardware offers.
@@ -47,7 +49,12 @@ void parallel_for(std::int64_t n, unsigned threads, Work&& work, Progress&& prog
   };
   const unsigned count = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(n, 1)));
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < count; ++t) pool.emplace_back(worker);
+  for (unsigned t = 1; t < count; ++t) {
+    pool.emplace_back([&] {
+      worker();
+      release_thread_caches();
+    });
+  }
   worker();
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
