@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -21,7 +22,8 @@ void setup_return_number(CLI::App& app, return_number_options& o) {
   add_r(app, o.r)->required();
   add_kappa(app, o.kappa, "One kappa (> 1) or a grid A:B:N of them (N at most 1e6)")->required();
   add_count(app, "--max-impacts", o.max_impacts, 0, 1000000000,
-            "R_max: larger return numbers count as no return (0 to 1e9)")
+            "R_max: larger return numbers count as no return (0 to 1e9). The LOW orbit is kept for the comparison: "
+            "threads x R_max x its state's bytes (16 for double) must stay within 2 GiB")
       ->capture_default_str();
   add_text(app, "--precision", o.precision,
            "LOW,HIGH: the orbit in LOW (double, long-double, quad), checked against HIGH (long-double, quad, "
@@ -111,17 +113,34 @@ void check_work(const return_number_options& o, std::int64_t points, double limi
   }
 }
 
+// return_number keeps each LOW orbit it follows, one state per impact, in every thread at once.
+inline constexpr double max_kept_orbit_bytes = 2.0 * (1 << 30);
+
+template <real_number Low>
+void check_memory(const return_number_options& o, std::int64_t points, unsigned threads) {
+  const double orbits = static_cast<double>(std::min<std::int64_t>(points, threads));
+  const double bytes = orbits * static_cast<double>(o.max_impacts + 1) * static_cast<double>(sizeof(impact_state<Low>));
+  if (bytes > max_kept_orbit_bytes) {
+    throw error(fmt::format("--max-impacts {}: {:.0f} {} of up to {} impacts at {} bytes each, kept at once, need {:.3g} GiB, "
+                            "more than 2 GiB (fewer --threads or a smaller R_max)",
+                            o.max_impacts, orbits, orbits == 1 ? "orbit" : "orbits", o.max_impacts + 1,
+                            sizeof(impact_state<Low>), bytes / (1 << 30)));
+  }
+}
+
 template <real_number Low, real_number High>
 void run_pair(const return_number_options& o, unsigned high_digits, std::ostream& out) {
   const Low r = parse_r<Low>(o.r);
   const linear_grid<Low> grid = parse_value_or_grid<Low>(
       "--kappa", o.kappa, [](const Low& k) { return k > Low(1) && is_finite(k); }, lift_off_rule, max_decimal_grid);
   check_work(o, grid.n, max_impacts_total);
+  const unsigned threads = thread_count(o.threads);
+  check_memory<Low>(o, grid.n, threads);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
   const std::vector<return_number_result<Low>> results = return_number_sweep<Low, High>(
-      grid, r, o.max_impacts, high_digits, thread_count(o.threads),
+      grid, r, o.max_impacts, high_digits, threads,
       [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
 
   fmt::memory_buffer text;

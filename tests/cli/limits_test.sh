@@ -33,6 +33,11 @@ expect_error "return-number grid" "" return-number --kappa 1.1:2:1000001 --r 0.8
 expect_error "return-number impacts" "" return-number --kappa 1.1:2:100000 --r 0.8 --max-impacts 10000000
 expect_error "return-number proven impacts" "" return-number --kappa 1.1:2:100000 --r 0.8 --precision auto
 expect_error "grid N beyond 1e9" "" return-number --r 0.8 --kappa 1.1:2:9999999999
+# The LOW orbits kept at once: threads x R_max x bytes per state within 2 GiB (1e8 double states are 1.5 GiB).
+expect_error_saying "return-number kept orbit" "--max-impacts 1000000000: 1 orbit of .* 14.9 GiB" "" \
+  return-number --kappa 1.5 --r 0.8 --max-impacts 1000000000 --precision double,quad
+expect_error_saying "return-number kept orbits" "2 orbits of .* 2.98 GiB" "" \
+  return-number --kappa 1.5:1.6:2 --r 0.8 --max-impacts 100000000 --threads 2 --precision double,quad
 for sub in bifurcation return-number map simulate; do
   "$chatter" "$sub" --help | grep -qi "at most\|limit\|1e" && pass || fail "$sub --help states no limit"
 done
