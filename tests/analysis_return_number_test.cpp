@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "chatter/chatter.hpp"
 
@@ -170,6 +172,21 @@ TEST(ReturnNumber, ReliabilityAtKappa14And18) {
   EXPECT_FALSE(e.converged);
   EXPECT_EQ(follow_detachment_orbit(impact_map<quad>{parameters<quad>(quad(1.8), quad(0.8))}, 10000).period, 737);
   EXPECT_THROW((return_number<quad, double>(quad(1.4), quad(0.8), 10)), error);
+}
+
+TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
+  // kappa = 1.2357142857142858 has no return within 2e5 impacts in double (r = 0.8): the low
+  // orbit runs to R_max and reports at every 2^16 impacts; its result does not depend on it.
+  std::vector<double> reported;
+  const return_number_result<double> a = return_number<double, long double>(
+      1.2357142857142858, 0.8, 200000, [&](double f) { reported.push_back(f); });
+  const return_number_result<double> b = return_number<double, long double>(1.2357142857142858, 0.8, 200000);
+  EXPECT_EQ(a.low.status, return_status::no_return);
+  EXPECT_EQ(b.low.status, a.low.status);
+  EXPECT_EQ(b.agreed, a.agreed);
+  ASSERT_EQ(reported.size(), 3U);  // impacts 65536, 131072, 196608 of the low orbit
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_NEAR(reported.back(), 196608.0 / 400002, 1e-12);
 }
 
 TEST(ReturnNumber, SweepDoesNotDependOnThreads) {

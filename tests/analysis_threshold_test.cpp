@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "chatter/analysis/lambda_map.hpp"
 #include "chatter/chatter.hpp"
@@ -112,6 +114,16 @@ TEST(Threshold, BelowTheScansStartItLooksNearerOne) {
   EXPECT_NEAR(b.estimate(), 1.0154958800647819, 1e-13);
   EXPECT_EQ(detachment_side(b.below, 0.99), threshold_side::below);
   EXPECT_EQ(detachment_side(b.above, 0.99), threshold_side::above);
+}
+
+TEST(Threshold, ReportsTheBisectionsProgress) {
+  std::vector<double> reported;
+  const threshold_bracket<double> b = kappa_hat<double>(0.8, 0, {}, [&](double f) { reported.push_back(f); });
+  EXPECT_EQ(b.estimate(), kappa_hat<double>(0.8).estimate());
+  ASSERT_GT(reported.size(), 30U);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GT(reported.back(), 0.9);
+  EXPECT_LE(reported.back(), 1.05);
 }
 
 TEST(Threshold, AnUndecidedKappaIsNamed) {

@@ -139,9 +139,18 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
-  const std::vector<return_number_result<Low>> results = return_number_sweep<Low, High>(
-      grid, r, o.max_impacts, high_digits, threads,
-      [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+  // One kappa: progress within its orbits; a grid: kappa by kappa.
+  const std::vector<return_number_result<Low>> results =
+      grid.n == 1 ? std::vector<return_number_result<Low>>{[&] {
+        const precision_scope<High> scope(high_digits);
+        const return_number_result<Low> one =
+            return_number<Low, High>(grid.first, r, o.max_impacts, [&](double f) { bar.update_fraction(f); });
+        bar.update_fraction(1);
+        return one;
+      }()}
+                  : return_number_sweep<Low, High>(grid, r, o.max_impacts, high_digits, threads,
+                                                   [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+  bar.finish();
 
   fmt::memory_buffer text;
   fmt::format_to(std::back_inserter(text), "kappa,R,status,converged,tau_inf,period,R_high,status_high,agreed\n");
@@ -199,6 +208,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
   const std::vector<proven_return> results = proven_return_number_sweep(
       kappa, r, o.max_impacts, precision_ladder{o.max_digits, 0}, thread_count(o.threads),
       [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+  bar.finish();
   fmt::memory_buffer text;
   fmt::format_to(std::back_inserter(text), "kappa,R,status,proven,digits,tau_inf,tau_inf_radius,period,impacts,reason\n");
   std::int64_t proven = 0, returned = 0, no_return = 0;

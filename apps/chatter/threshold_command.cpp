@@ -95,9 +95,15 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       [&](std::int64_t i) {
         const precision_scope<Real> worker(digits10);
         brackets[static_cast<std::size_t>(i)] =
-            at_r(o.r, grid.n, static_cast<double>(grid[i]), [&] { return kappa_hat<Real>(grid[i], bits); });
+            at_r(o.r, grid.n, static_cast<double>(grid[i]), [&] {
+              // One r: progress within its bisection; a grid: r by r.
+              return kappa_hat<Real>(grid[i], bits, {}, grid.n == 1 ? std::function<void(double)>([&](double f) {
+                bar.update_fraction(f);
+              }) : std::function<void(double)>());
+            });
       },
       [&](std::int64_t done) { bar.update(done, grid.n); });
+  bar.finish();
   std::string text = "r,kappa_hat,digits,below,above,evaluations\n";
   std::vector<double> rs, ks;
   for (std::int64_t i = 0; i < grid.n; ++i) {
@@ -147,6 +153,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
             at_r(o.r, n, r.estimate(), [&] { return proven_kappa_hat(r, digits, o.max_digits); });
       },
       [&](std::int64_t done) { bar.update(done, n); });
+  bar.finish();
   std::string text = "r,kappa_hat,digits,below,above,evaluations,proven\n";
   std::vector<double> rs, ks;
   for (std::size_t i = 0; i < results.size(); ++i) {

@@ -24,6 +24,7 @@
 // only the impacts over which the low one is still right (tens to a few hundred).
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -126,8 +127,11 @@ Low return_tolerance() {
 
 // kappa and r are Low values; the high orbit uses the same binary values. For a run-time
 // precision High the caller's thread must have set its precision (precision_scope).
+// progress (optional) gets the fraction of the most work left to do, every 2^16 impacts: the low
+// orbit's impacts of R_max, then the high orbit's.
 template <real_number Low, real_number High>
-return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int64_t max_return) {
+return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int64_t max_return,
+                                        const std::function<void(double)>& progress = {}) {
   using std::abs;
   if (!(precision_bits<High>() > precision_bits<Low>())) {
     throw error("return number: the high precision must have more bits than the low one");
@@ -135,8 +139,13 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int
   return_number_result<Low> out{kappa, {}, {}, false, 0};
   std::vector<impact_state<Low>> orbit;
   const impact_map<Low> low_map{parameters<Low>(kappa, r)};
-  out.low = follow_detachment_orbit(low_map, max_return, [&](std::int64_t, const impact_state<Low>& x) {
+  const double most = 2 * (static_cast<double>(max_return) + 1);
+  auto report = [&](std::int64_t j, double done_before) {
+    if (progress && j % 65536 == 0) progress((done_before + static_cast<double>(j)) / most);
+  };
+  out.low = follow_detachment_orbit(low_map, max_return, [&](std::int64_t j, const impact_state<Low>& x) {
     orbit.push_back(x);
+    report(j, 0);
     return true;
   });
   if (out.low.status == return_status::undecided) return out;
@@ -146,6 +155,7 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int
   const impact_map<High> high_map{parameters<High>(convert_real<High>(kappa), convert_real<High>(r))};
   const detachment_return<High> h =
       follow_detachment_orbit(high_map, max_return, [&](std::int64_t j, const impact_state<High>& x) {
+        report(j, most / 2);
         const auto i = static_cast<std::size_t>(j - 1);
         if (i < orbit.size()) {
           parted = abs(x.tau - convert_real<High>(orbit[i].tau)) > tol || abs(x.w - convert_real<High>(orbit[i].w)) > tol;

@@ -20,8 +20,10 @@
 // f'(lambda_inf) (1.25 at r = 0.8), so the side is decided long before d reaches the phase
 // resolution unless kappa is within a few ulps of kappa_hat; then the test says undecided
 // and the bisection stops there.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -92,11 +94,16 @@ struct threshold_scan {
 
 // Halves a bracket (below, above) of kappa_hat(r) to a relative width of 2^-bits, or until a
 // kappa is undecided (then `undecided` is set and the bracket is the last proven one).
+// progress (optional) gets the fraction of the halvings done after each.
 template <real_number Real>
-threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> b, int bits) {
+threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> b, int bits,
+                                         const std::function<void(double)>& progress = {}) {
   using std::ldexp;
   const Real width = ldexp(Real(1), -bits);
   b.undecided = false;
+  const double halvings = std::max(
+      1.0, std::log2(static_cast<double>(point_estimate(Real((b.above - b.below) / b.above)))) + bits);
+  double done = 0;
   // The kappa tried are points (midpoints on balls), so the bracket's ends are exact.
   while (point_estimate(Real(b.above - b.below)) > point_estimate(Real(width * b.above))) {
     const Real mid = point_estimate(Real((b.below + b.above) / 2));
@@ -108,6 +115,7 @@ threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> 
       break;
     }
     (s == threshold_side::below ? b.below : b.above) = mid;
+    if (progress) progress(++done / halvings);
   }
   return b;
 }
@@ -126,7 +134,8 @@ std::string kappa_text(const Real& kappa) {
 // the scan looks between 1 and its start, halving the distance to 1. Throws chatter::error,
 // naming the kappa, if the scan finds no change or meets an undecided kappa.
 template <real_number Real>
-threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Real> scan = {}) {
+threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Real> scan = {},
+                                  const std::function<void(double)>& progress = {}) {
   if (!parameters<Real>::valid_r(r)) throw error(std::string("threshold: ") + parameters<Real>::r_rule);
   if (bits <= 0) bits = precision_bits<Real>() - 8;
   int evaluations = 0;
@@ -150,7 +159,7 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
       lo = point_estimate(Real(1 + (lo - 1) / 2));
       if (lo < closest_to_one) throw error("threshold: the detachment trajectory rests at no kappa above 1 that the scan tries");
     } while (side(lo) == threshold_side::above);
-    return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits);
+    return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits, progress);
   }
   for (;;) {
     hi = lo + scan.step;
@@ -158,7 +167,7 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
     if (side(hi) == threshold_side::above) break;
     lo = hi;
   }
-  return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits);
+  return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits, progress);
 }
 
 }  // namespace chatter
