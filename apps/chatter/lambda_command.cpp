@@ -9,6 +9,7 @@
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace chatter::cli {
 
@@ -31,7 +32,9 @@ void run_lambda(const lambda_options& o, std::ostream& out) {
   std::string text;
   if (o.table > 0) {
     text = "lambda,f,theta\n";
+    progress_bar bar("lambda --table");
     for (int i = 1; i <= o.table; ++i) {
+      if (i % 8192 == 0) bar.update(i, o.table);
       const double l = (2.0 / 3) * i / (o.table + 1);
       text += fmt::format("{},{},{}\n", format_real(l), format_real(lambda_map(l, r)), format_real(lambda_theta(l)));
     }
