@@ -50,12 +50,11 @@ std::array<std::complex<double>, 2> eigenvalues(const matrix2<Real>& m) {
   return {t / 2 + root, t / 2 - root};
 }
 
-// The Jacobian d(tau', w') / d(tau, w) of P at x, for a flight step (w > 0, or w = 0 in
-// L, with a transversal landing). Throws for stick, rest and grazing steps, where P is
-// not differentiable in this sense.
+// The Jacobian d(tau', w') / d(tau, w) of P at x, given its step s = P(x), for a flight step
+// (w > 0, or w = 0 in L, with a transversal landing). Throws for stick, rest and grazing steps,
+// where P is not differentiable in this sense.
 template <real_number Real>
-matrix2<Real> jacobian(const impact_map<Real>& map, const impact_state<Real>& x) {
-  const step_result<Real> s = map.forward(x);
+matrix2<Real> jacobian(const impact_map<Real>& map, const impact_state<Real>& x, const step_result<Real>& s) {
   if (s.what != event::flight) throw error("jacobian: P is differentiable only at flight steps");
   const Real& kappa = map.params().kappa();
   const Real& r = map.params().r();
@@ -65,6 +64,12 @@ matrix2<Real> jacobian(const impact_map<Real>& map, const impact_state<Real>& x)
   const Real dt_dtau = -(2 * c0 * s.flight_time - x.w) / landing_velocity;
   const Real dt_dw = -s.flight_time / landing_velocity;
   return {{{dt_dtau, dt_dw}, {2 * r * c1 * dt_dtau - 2 * r * c0, 2 * r * c1 * dt_dw - r}}};
+}
+
+// The same from x alone (one step of P).
+template <real_number Real>
+matrix2<Real> jacobian(const impact_map<Real>& map, const impact_state<Real>& x) {
+  return jacobian(map, x, map.forward(x));
 }
 
 template <real_number Real>
@@ -154,7 +159,7 @@ periodic_orbit<Real> find_periodic_orbit(const impact_map<Real>& map, impact_sta
         throw error("periodic orbit: impact " + std::to_string(k + 1) + " of Newton's iterate " + std::to_string(it) +
                     " ends in " + std::string(to_string(step.what)) + ", not in a flight; the method needs p flights (start nearer the orbit)");
       }
-      product = multiply(jacobian(map, y), product);
+      product = multiply(jacobian(map, y, step), product);
       y = step.state;
     }
     const Real f0 = y.tau - x.tau - Real(m);
