@@ -117,7 +117,7 @@ struct error_pair {
 
 struct flight_errors {
   bool conditioned = false;  // false: the bound is infinite (a landing at zero velocity, det J = 0)
-  real s{}, k2{}, v_size{};
+  real s{}, k2{}, v_size{}, kappa{}, r{};
   error_pair at_start{}, at_end{};  // each step's own error in the state it returns
   real j11{}, j12{}, j21{}, j22{}, det{};
 };
@@ -133,6 +133,8 @@ flight_errors errors_of_flight(double kappa, double r, double tau0, double w0, d
   const real theta1 = theta0 + y;
   e.s = s;
   e.k2 = k2;
+  e.kappa = k;
+  e.r = r;
   e.v_size = std::max<real>(w0, u) + 2 * s + 2 * k / pi;
   if (!(u > 0) || !(w0 > 0) || !(s > 0)) return e;
   const real a = k2 * 2 * pi * (std::cos(theta1) - std::cos(theta0) + y * std::sin(theta0));
@@ -163,23 +165,35 @@ error_pair finite_or_infinite(error_pair b) {
   return b;
 }
 
+// The first-order bound leaves out how the slope xi'' of the landing velocity changes across the
+// phase error de itself: where de is not small (a far flight, whose landing phase depends on the
+// start phase through a huge derivative) xi'' varies by up to |xi'''| de <= 4 pi kappa de, which
+// adds 2 pi kappa de^2 to the velocity (times r after P). Example: kappa = 5715584, r = 3.2e-5;
+// P^-1 from (0, 1) flies 1.85e6 periods, rounding its phase to double moves P's landing by 0.008
+// periods, over which xi'' grows from -2 to -6e5 and w by 0.08.
+real second_order_velocity(const flight_errors& e, real tau_error, real factor) {
+  return factor * 2 * pi * e.kappa * tau_error * tau_error;
+}
+
 // P then P^-1: the error on the start.
 error_pair back_to_start(const flight_errors& e) {
   const real inf = std::numeric_limits<real>::infinity();
   if (!e.conditioned) return {inf, inf};
   const real i11 = std::abs(e.j22 / e.det), i12 = std::abs(e.j12 / e.det);
   const real i21 = std::abs(e.j21 / e.det), i22 = std::abs(e.j11 / e.det);
-  return finite_or_infinite({safety * (i11 * e.at_end.tau + i12 * e.at_end.w + e.at_start.tau),
-                             safety * (i21 * e.at_end.tau + i22 * e.at_end.w + e.at_start.w)});
+  const real tau = i11 * e.at_end.tau + i12 * e.at_end.w + e.at_start.tau;
+  const real w = i21 * e.at_end.tau + i22 * e.at_end.w + e.at_start.w + second_order_velocity(e, tau, 1);
+  return finite_or_infinite({safety * tau, safety * w});
 }
 
 // P^-1 then P: the error on the end.
 error_pair back_to_end(const flight_errors& e) {
   const real inf = std::numeric_limits<real>::infinity();
   if (!e.conditioned) return {inf, inf};
-  return finite_or_infinite(
-      {safety * (std::abs(e.j11) * e.at_start.tau + std::abs(e.j12) * e.at_start.w + e.at_end.tau),
-       safety * (std::abs(e.j21) * e.at_start.tau + std::abs(e.j22) * e.at_start.w + e.at_end.w)});
+  const real tau = std::abs(e.j11) * e.at_start.tau + std::abs(e.j12) * e.at_start.w + e.at_end.tau;
+  const real w = std::abs(e.j21) * e.at_start.tau + std::abs(e.j22) * e.at_start.w + e.at_end.w +
+                 second_order_velocity(e, tau, e.r);
+  return finite_or_infinite({safety * tau, safety * w});
 }
 
 // xi after time t of the flight from phase tau with velocity v (design.md's formula).
