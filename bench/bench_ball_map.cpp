@@ -3,8 +3,8 @@
 // against one arb sin_cos at the same precision, the floor of any evaluation.
 #include <benchmark/benchmark.h>
 
-#include "chatter/chatter.hpp"
 #include "chatter/analysis/chattering_entry.hpp"
+#include "chatter/chatter.hpp"
 
 namespace {
 
@@ -12,8 +12,7 @@ using chatter::ball;
 
 void ball_impacts(benchmark::State& state) {
   const chatter::precision_scope<ball> scope(static_cast<unsigned>(state.range(0)));
-  const chatter::impact_map<ball> map{
-      chatter::parameters<ball>(ball::from_decimal("1.8"), ball::from_decimal("0.8"))};
+  const chatter::impact_map<ball> map{chatter::parameters<ball>(ball::from_decimal("1.8"), ball::from_decimal("0.8"))};
   constexpr int impacts = 20;
   for (auto _ : state) {
     chatter::impact_state<ball> x = chatter::resting_before_detachment<ball>();
@@ -22,8 +21,8 @@ void ball_impacts(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * impacts);
   state.counters["us_per_impact"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * impacts), benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                         benchmark::Counter::kIs1000);
+      benchmark::Counter(static_cast<double>(state.iterations() * impacts),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 
 void ball_sin_cos(benchmark::State& state) {

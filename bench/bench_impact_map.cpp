@@ -8,10 +8,10 @@
 // would sit at a subnormal false fixed point for good.
 //
 // Run: build/bin/bench_impact_map   (Release build; see README for figures)
-#include <benchmark/benchmark.h>
-
 #include <limits>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "chatter/chatter.hpp"
 
@@ -20,7 +20,6 @@ namespace {
 using namespace chatter;
 
 constexpr double r = 0.8;
-
 
 // The forward orbit from (0, 1): each impact depends on the previous one.
 template <real_number Real>
@@ -57,10 +56,26 @@ constexpr std::int64_t million = 1000000;
 
 BENCHMARK(forward_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(backward_of_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
-BENCHMARK(forward_orbit<quad>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(backward_of_orbit<quad>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(forward_orbit<mpfr50>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(backward_of_orbit<mpfr50>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(forward_orbit<quad>)
+    ->Args({1100, million})
+    ->Args({1800, million})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(backward_of_orbit<quad>)
+    ->Args({1100, million})
+    ->Args({1800, million})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(forward_orbit<mpfr50>)
+    ->Args({1100, million})
+    ->Args({1800, million})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(backward_of_orbit<mpfr50>)
+    ->Args({1100, million})
+    ->Args({1800, million})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

@@ -1,9 +1,9 @@
 // The library in a few lines: build the map for (kappa, r), step forward,
 // hand an orbit to an observer, and step back.
-#include <chatter/chatter.hpp>
-
 #include <cmath>
 #include <cstdio>
+
+#include <chatter/chatter.hpp>
 
 int main() {
   using namespace chatter;

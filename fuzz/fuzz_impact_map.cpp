@@ -148,7 +148,7 @@ flight_errors errors_of_flight(double kappa, double r, double tau0, double w0, d
   const real g_from_start = w0 * s + s * s + k2 * (2 + y);
   const real g_from_end = u * s + s * s + k2 * (2 + y);
   const real rel = std::ldexp(1.0L, -50);
-  const real es_end = rel * s + 16 * eps * g_from_start / u + tiny;  // P's root, landing at the end
+  const real es_end = rel * s + 16 * eps * g_from_start / u + tiny;   // P's root, landing at the end
   const real es_start = rel * s + 16 * eps * g_from_end / w0 + tiny;  // P^-1's root, landing at the start
   e.at_end = {es_end + eps * std::abs(static_cast<real>(tau1)) + tiny,
               r * (std::abs(xi2_end) * es_end + eps * e.v_size) + eps * w1 + tiny};
@@ -210,18 +210,19 @@ real gap_after(real tau, real v, real t, real k2) {
 // evaluated from the exact end `want`; far_error the first step's error at the other end (in phase
 // and in the flight's velocity there), d the time from the touch to that end, velocity the speed
 // of the flight at `want`.
-void explain_mismatch(const std::string& story, const flight_errors& e, real t, real d, real gap,
-                      real velocity, const error_pair& far_error, const std::string& which) {
+void explain_mismatch(const std::string& story, const flight_errors& e, real t, real d, real gap, real velocity,
+                      const error_pair& far_error, const std::string& which) {
   const real g_scale = velocity * t + t * t + e.k2 * (2 + 2 * pi * t);
   const real resolution = 16 * eps * g_scale;
   const real moved = (e.v_size + e.k2 * 2 * pi * (2 + 2 * pi * d)) * far_error.tau + d * far_error.w;
-  check(gap >= -safety * resolution,
-        story + ": " + which + " skipped an impact: the flight is " + format_real(static_cast<double>(-gap)) +
-            " below the table at the second step's landing (resolution " +
-            format_real(static_cast<double>(resolution)) + ")");
+  check(gap >= -safety * resolution, story + ": " + which + " skipped an impact: the flight is " +
+                                         format_real(static_cast<double>(-gap)) +
+                                         " below the table at the second step's landing (resolution " +
+                                         format_real(static_cast<double>(resolution)) + ")");
   check(gap <= safety * (resolution + moved),
-        story + ": the round trip misses by more than the map's conditioning allows, and the flight does not touch "
-                "the table where the second step landed (gap " +
+        story +
+            ": the round trip misses by more than the map's conditioning allows, and the flight does not touch "
+            "the table where the second step landed (gap " +
             format_real(static_cast<double>(gap)) + ", allowed " +
             format_real(static_cast<double>(safety * (resolution + moved))) + ")");
 }
@@ -286,7 +287,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Landed after x: a touch of the flight from x at t.
         const real t = static_cast<real>(back.state.tau) - x.tau;
         check(t > 0 && t < e.s, story + ": misses x without a touch between x and P(x)");
-        explain_mismatch(story, e, t, e.s - t, gap_after(x.tau, x.w, t, e.k2), x.w, {e.at_end.tau, e.at_end.w / r}, "P");
+        explain_mismatch(story, e, t, e.s - t, gap_after(x.tau, x.w, t, e.k2), x.w, {e.at_end.tau, e.at_end.w / r},
+                         "P");
       }
     }
   }

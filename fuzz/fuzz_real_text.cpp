@@ -2,14 +2,14 @@
 // a text is accepted iff it has the decimal syntax and its value is in the type's range;
 // what is accepted is finite, agrees with the other precisions, and round-trips through
 // format_real. Only chatter::error may escape the parser.
-#include <boost/multiprecision/mpfr.hpp>
-
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
+
+#include <boost/multiprecision/mpfr.hpp>
 
 #include "chatter/error.hpp"
 #include "chatter/io/real_text.hpp"
@@ -74,8 +74,8 @@ outcome<Real> parse(std::string_view text) {
 
 template <class Real>
 bool same_value(const Real& a, const Real& b) {
-  using std::signbit;
   using boost::multiprecision::signbit;
+  using std::signbit;
   return a == b && signbit(a) == signbit(b);
 }
 

@@ -23,8 +23,8 @@ constexpr text_limits limits{64, 32};
 
 template <class Real>
 bool same_value(const Real& a, const Real& b) {
-  using std::signbit;
   using boost::multiprecision::signbit;
+  using std::signbit;
   return a == b && signbit(a) == signbit(b);
 }
 
@@ -44,8 +44,8 @@ bool parse_and_check(const std::vector<std::string>& lines) {
     if (t.empty()) continue;
     if (!(std::exchange(first, false) && t == "tau,w")) ++content;
   }
-  check(states.size() == content, name + ": " + std::to_string(states.size()) + " states from " +
-                                      std::to_string(content) + " lines of content");
+  check(states.size() == content,
+        name + ": " + std::to_string(states.size()) + " states from " + std::to_string(content) + " lines of content");
   std::vector<std::string> printed;
   for (const impact_state<Real>& s : states) {
     check(is_finite(s.tau) && is_finite(s.w), name + ": a state that is not finite");

@@ -1,9 +1,9 @@
 #include "chatter/ball.hpp"
 
-#include <flint/flint.h>
-
 #include <cmath>
 #include <memory>
+
+#include <flint/flint.h>
 
 #include "chatter/error.hpp"
 
@@ -125,9 +125,15 @@ bool decided(decision d, const char* what) {
 
 bool operator<(const ball& a, const ball& b) { return decided(decide_less(a, b), "a comparison of overlapping balls"); }
 bool operator>(const ball& a, const ball& b) { return decided(decide_less(b, a), "a comparison of overlapping balls"); }
-bool operator<=(const ball& a, const ball& b) { return !decided(decide_less(b, a), "a comparison of overlapping balls"); }
-bool operator>=(const ball& a, const ball& b) { return !decided(decide_less(a, b), "a comparison of overlapping balls"); }
-bool operator==(const ball& a, const ball& b) { return decided(decide_equal(a, b), "an equality of overlapping balls"); }
+bool operator<=(const ball& a, const ball& b) {
+  return !decided(decide_less(b, a), "a comparison of overlapping balls");
+}
+bool operator>=(const ball& a, const ball& b) {
+  return !decided(decide_less(a, b), "a comparison of overlapping balls");
+}
+bool operator==(const ball& a, const ball& b) {
+  return decided(decide_equal(a, b), "an equality of overlapping balls");
+}
 
 namespace {
 
@@ -287,9 +293,7 @@ bool contains(const ball& outer, const ball& inner) { return arb_contains(outer.
 bool contains_zero(const ball& x) { return arb_contains_zero(x.get()) != 0; }
 long accuracy_bits(const ball& x) { return arb_rel_accuracy_bits(x.get()); }
 
-std::string to_decimal(const ball& x, int max_digits) {
-  return take_string(arb_get_str(x.get(), max_digits, 0));
-}
+std::string to_decimal(const ball& x, int max_digits) { return take_string(arb_get_str(x.get(), max_digits, 0)); }
 
 std::string midpoint_text(const ball& x, int digits) {
   return take_string(arb_get_str(x.get(), digits, ARB_STR_NO_RADIUS));

@@ -1,10 +1,10 @@
 #include "chatter/accumulation.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "chatter/iterate.hpp"
 #include "chatter/real_types.hpp"
@@ -31,7 +31,7 @@ struct chattering_start {
   double w;
 };
 // States in S whose chattering ends well inside the same sticking phase.
-const chattering_start starts[] = {{0.5, 0.1, 1e-2}, {0.5, 0.9, 3e-3}, {1.1, 0.1, 1e-2}, {1.1, 0.3, 5e-3},
+const chattering_start starts[] = {{0.5, 0.1, 1e-2},  {0.5, 0.9, 3e-3}, {1.1, 0.1, 1e-2}, {1.1, 0.3, 5e-3},
                                    {1.8, 0.05, 2e-3}, {1.8, 0.3, 1e-2}, {3.0, 0.2, 1e-3}, {1.8, 12.35, 4e-3}};
 
 template <real_number Real>
@@ -146,7 +146,8 @@ TEST(Accumulation, UnderflowTakesThousandsOfImpactsAndNeverSticksAtASubnormal) {
 
 TEST(Accumulation, UnderflowEndsInEveryPrecision) {
   // quad underflows near 1e-4932 (~50000 impacts); MPFR is held to the same level.
-  const zeno_map<mpfr50> z{impact_map<mpfr50>{parameters<mpfr50>(mpfr50("0.5"), mpfr50("0.8"))}, zeno_policy::underflow};
+  const zeno_map<mpfr50> z{impact_map<mpfr50>{parameters<mpfr50>(mpfr50("0.5"), mpfr50("0.8"))},
+                           zeno_policy::underflow};
   const orbit_end<mpfr50> end = iterate<mpfr50>(z, {mpfr50(0), mpfr50("1e-4900")}, 1000000);
   EXPECT_EQ(end.last, event::rest);
   EXPECT_LT(end.steps, 1000);

@@ -1,9 +1,8 @@
-#include "chatter/analysis/lambda_map.hpp"
+#include <cmath>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
+#include "chatter/analysis/lambda_map.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {

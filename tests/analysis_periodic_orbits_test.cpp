@@ -1,12 +1,11 @@
-#include "chatter/analysis/periodic_orbits.hpp"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "chatter/analysis/brute_force.hpp"
+#include "chatter/analysis/periodic_orbits.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {
@@ -28,8 +27,9 @@ TEST(PeriodicOrbits, JacobianMatchesFiniteDifferences) {
       const quad h("1e-12");
       auto at = [&](quad dt, quad dw) { return q.forward({quad(x.tau) + dt, quad(x.w) + dw}).state; };
       const impact_state<quad> tp = at(h, 0), tm = at(-h, 0), wp = at(0, h), wm = at(0, -h);
-      const double fd[2][2] = {{static_cast<double>((tp.tau - tm.tau) / (2 * h)), static_cast<double>((wp.tau - wm.tau) / (2 * h))},
-                               {static_cast<double>((tp.w - tm.w) / (2 * h)), static_cast<double>((wp.w - wm.w) / (2 * h))}};
+      const double fd[2][2] = {
+          {static_cast<double>((tp.tau - tm.tau) / (2 * h)), static_cast<double>((wp.tau - wm.tau) / (2 * h))},
+          {static_cast<double>((tp.w - tm.w) / (2 * h)), static_cast<double>((wp.w - wm.w) / (2 * h))}};
       for (int a = 0; a < 2; ++a) {
         for (int b = 0; b < 2; ++b) {
           EXPECT_NEAR(j[a][b], fd[a][b], 1e-8 * (1 + std::abs(fd[a][b]))) << kappa << " " << x.tau << " " << x.w;
@@ -158,7 +158,8 @@ TEST(PeriodicOrbits, NewtonNamesTheStepThatIsNoFlight) {
     find_periodic_orbit(map, {1e300, 1.0}, 1, 1);
     FAIL() << "no error";
   } catch (const error& e) {
-    EXPECT_NE(std::string(e.what()).find("impact 1 of Newton's iterate 1 ends in escape"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("impact 1 of Newton's iterate 1 ends in escape"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -6,14 +6,13 @@
 // R = 43, tau_inf = 15.3610052028817393308..., period 15. At kappa = 1.8 they do not agree
 // (periods 231 in double, 737 quad, 1451 mpfr50, 1274 / 866 / 347 at 60 / 100 / 200 digits):
 // the event-driven period 231 measured earlier in double is an artefact of double.
-#include "chatter/analysis/return_number.hpp"
-
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "chatter/analysis/return_number.hpp"
 #include "chatter/chatter.hpp"
 
 namespace chatter {
@@ -103,7 +102,8 @@ TEST(ReturnNumber, Kappa14AgreesWithTheDynamicRegionTest) {
   EXPECT_EQ(d.period, 15);
   EXPECT_NEAR(static_cast<double>(d.tau_inf), 15.36100520288174, 1e-12);
   for (std::int64_t j = 1; j <= d.R + 1; ++j) {
-    const chattering_region_test<quad> t = chatters_before_detachment(map, orbit[static_cast<std::size_t>(j - 1)], 100000);
+    const chattering_region_test<quad> t =
+        chatters_before_detachment(map, orbit[static_cast<std::size_t>(j - 1)], 100000);
     EXPECT_EQ(t.in_region(), j == d.R + 1) << "x_" << j;
   }
 }
@@ -178,8 +178,8 @@ TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
   // kappa = 1.2357142857142858 has no return within 2e5 impacts in double (r = 0.8): the low
   // orbit runs to R_max and reports at every 2^16 impacts; its result does not depend on it.
   std::vector<double> reported;
-  const return_number_result<double> a = return_number<double, long double>(
-      1.2357142857142858, 0.8, 200000, [&](double f) { reported.push_back(f); });
+  const return_number_result<double> a =
+      return_number<double, long double>(1.2357142857142858, 0.8, 200000, [&](double f) { reported.push_back(f); });
   const return_number_result<double> b = return_number<double, long double>(1.2357142857142858, 0.8, 200000);
   EXPECT_EQ(a.low.status, return_status::no_return);
   EXPECT_EQ(b.low.status, a.low.status);

@@ -1,7 +1,8 @@
 // The ball real type: enclosures, three-valued decisions, and the conversions the map relies on.
+#include "chatter/ball.hpp"
+
 #include <gtest/gtest.h>
 
-#include "chatter/ball.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {

@@ -1,10 +1,10 @@
 // The impact map over balls: its enclosures contain the 50-digit MPFR map's values on random and
 // near-grazing states, the radii grow along a chaotic orbit as its digits are lost, and a step
 // that the balls cannot decide says so instead of guessing.
-#include <gtest/gtest.h>
-
 #include <random>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "chatter/chatter.hpp"
 
@@ -39,8 +39,10 @@ TEST(ImpactMapBall, EnclosesTheMpfrValuesOnRandomStates) {
         const step_result<mpfr50> ref = m50.step({mpfr50(tau), mpfr50(w)}, d);
         if (b.what == event::undecided) continue;  // a grazing flight may be undecided, never wrong
         EXPECT_EQ(b.what, ref.what) << kappa << " " << tau << " " << w;
-        EXPECT_TRUE(encloses(b.state.tau, ref.state.tau)) << kappa << " " << tau << " " << w << " " << to_decimal(b.state.tau, 40);
-        EXPECT_TRUE(encloses(b.state.w, ref.state.w)) << kappa << " " << tau << " " << w << " " << to_decimal(b.state.w, 40);
+        EXPECT_TRUE(encloses(b.state.tau, ref.state.tau))
+            << kappa << " " << tau << " " << w << " " << to_decimal(b.state.tau, 40);
+        EXPECT_TRUE(encloses(b.state.w, ref.state.w))
+            << kappa << " " << tau << " " << w << " " << to_decimal(b.state.w, 40);
         EXPECT_LT(static_cast<double>(radius(b.state.tau)), 1e-35);
         ++checked;
       }

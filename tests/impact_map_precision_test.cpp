@@ -1,9 +1,9 @@
 // One implementation, four precisions: double, long double and quad against the
 // 50-digit MPFR map as reference, on random states and on the grazing set B^1.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "chatter/chatter.hpp"
 
@@ -81,8 +81,8 @@ TEST(Precision, AllTypesAgreeNextToTheGrazingSet) {
         const bool dipped = abs(ref.tau - mpfr50(tau_g)) < mpfr50(1e-3);
         (dipped ? dips : passes) += 1;
         EXPECT_EQ(dipped, dw < 0) << "kappa=" << kappa << " tau_g=" << tau_g;
-        const std::string where = "kappa=" + std::to_string(kappa) + " tau_g=" + std::to_string(tau_g) +
-                                  " dw=" + std::to_string(dw);
+        const std::string where =
+            "kappa=" + std::to_string(kappa) + " tau_g=" + std::to_string(tau_g) + " dw=" + std::to_string(dw);
         expect_agrees<double>(step_in<double>(kappa, 0.8, x, direction::forward), ref, 256, where);
         expect_agrees<long double>(step_in<long double>(kappa, 0.8, x, direction::forward), ref, 256, where);
         expect_agrees<quad>(step_in<quad>(kappa, 0.8, x, direction::forward), ref, 256, where);

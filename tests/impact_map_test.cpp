@@ -1,11 +1,11 @@
 #include "chatter/impact_map.hpp"
-#include "chatter/iterate.hpp"
-
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
+
+#include "chatter/iterate.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {
@@ -71,8 +71,9 @@ TEST(ImpactMap, NoPenetrationInsideAnyFlight) {
       const mpfr50 t0(x.tau), w0(x.w);
       for (int j = 1; j < 400; ++j) {
         const mpfr50 s = mpfr50(f.flight_time) * j / 400;
-        const mpfr50 gap = w0 * s - s * s + k / (2 * pi * pi) * (sin(2 * pi * (t0 + s)) - sin(2 * pi * t0) -
-                                                                 2 * pi * s * cos(2 * pi * t0));
+        const mpfr50 gap =
+            w0 * s - s * s +
+            k / (2 * pi * pi) * (sin(2 * pi * (t0 + s)) - sin(2 * pi * t0) - 2 * pi * s * cos(2 * pi * t0));
         EXPECT_GT(gap, mpfr50(-64 * eps)) << c.kappa << " " << x.tau << " " << x.w << " s=" << s;
       }
     }
@@ -206,8 +207,9 @@ TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
   };
   // The way back misses (0.6, 1): a flight of s periods moves its landing by about
   // kappa s / w per unit of start phase, and the start phase is rounded to eps s.
-  for (const far_case& c : {far_case{1e4, {2576.7071080208443, 1711.7631600202353}, {0.59999500255071325, 0.94126272454921045}},
-                            far_case{1e8, {25751812.480140757, 28667659.844678834}, {0.72594045475125313, 20958209.542726576}}}) {
+  for (const far_case& c :
+       {far_case{1e4, {2576.7071080208443, 1711.7631600202353}, {0.59999500255071325, 0.94126272454921045}},
+        far_case{1e8, {25751812.480140757, 28667659.844678834}, {0.72594045475125313, 20958209.542726576}}}) {
     const impact_map<double> map(parameters<double>(c.kappa, 0.5));
     const step_result<double> f = map.forward({0.6, 1.0});
     EXPECT_EQ(f.what, event::flight);
@@ -238,7 +240,7 @@ TEST(ImpactMap, SubnormalVelocitiesFlyTheirFlightTime) {
   }
   const impact_map<double> map(parameters<double>(1.8, 0.5));
   const double c = 1 + 1.8 * std::sin(2 * std::acos(-1.0) * 0.3);  // flight time -> w / c as w -> 0
-  const step_result<double> f = map.forward({0.3, 1e-315});  // 27 bits left in w
+  const step_result<double> f = map.forward({0.3, 1e-315});        // 27 bits left in w
   EXPECT_NEAR(f.flight_time * c / 1e-315, 1.0, 1e-6);
   EXPECT_NEAR(f.state.w / (0.5 * 1e-315), 1.0, 1e-6);
   const double bottom = std::numeric_limits<double>::denorm_min();

@@ -1,9 +1,9 @@
 #include "chatter/iterate.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace chatter {
 namespace {
@@ -11,11 +11,11 @@ namespace {
 TEST(Iterate, HandsEveryImpactToTheObserverInOrder) {
   const impact_map<double> map(parameters<double>(1.8, 0.8));
   std::vector<impact_state<double>> seen;
-  const orbit_end<double> end = iterate<double>(forward_map<double>{map}, {0.0, 1.0}, 50,
-                                                [&](std::int64_t n, const step_result<double>& r) {
-                                                  EXPECT_EQ(n, static_cast<std::int64_t>(seen.size()) + 1);
-                                                  seen.push_back(r.state);
-                                                });
+  const orbit_end<double> end =
+      iterate<double>(forward_map<double>{map}, {0.0, 1.0}, 50, [&](std::int64_t n, const step_result<double>& r) {
+        EXPECT_EQ(n, static_cast<std::int64_t>(seen.size()) + 1);
+        seen.push_back(r.state);
+      });
   ASSERT_EQ(seen.size(), 50U);
   EXPECT_EQ(end.steps, 50);
   EXPECT_EQ(end.state, seen.back());
@@ -53,9 +53,9 @@ TEST(Iterate, PeriodicIterationKeepsThePhaseResolution) {
   std::vector<double> near_zero, far;
   iterate_periodic<double>(forward_map<double>{map}, {0.25, 1.0}, 30,
                            [&](std::int64_t, const step_result<double>& r) { near_zero.push_back(r.state.tau); });
-  const orbit_end<double> end = iterate_periodic<double>(
-      forward_map<double>{map}, {1e6 + 0.25, 1.0}, 30,
-      [&](std::int64_t, const step_result<double>& r) { far.push_back(r.state.tau - 1e6); });
+  const orbit_end<double> end =
+      iterate_periodic<double>(forward_map<double>{map}, {1e6 + 0.25, 1.0}, 30,
+                               [&](std::int64_t, const step_result<double>& r) { far.push_back(r.state.tau - 1e6); });
   ASSERT_EQ(far.size(), near_zero.size());
   for (std::size_t i = 0; i < far.size(); ++i) EXPECT_NEAR(far[i], near_zero[i], 2e-10);
   EXPECT_EQ(end.steps, 30);

@@ -1,16 +1,16 @@
 #include "bifurcation_command.hpp"
 
-#include <fmt/format.h>
-
 #include <memory>
 #include <ostream>
 
+#include <fmt/format.h>
+
+#include "build_info.hpp"
 #include "chatter/analysis/brute_force.hpp"
 #include "chatter/io/diagram_hdf5.hpp"
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
-#include "build_info.hpp"
 #include "progress.hpp"
 
 namespace chatter::cli {
@@ -18,8 +18,10 @@ namespace chatter::cli {
 void setup_bifurcation(CLI::App& app, bifurcation_options& o) {
   add_kappa(app, o.kappa, "Grid A:B:N of N values of kappa (>= 0) from A to B")->required();
   add_r(app, o.r)->required();
-  add_count(app, "--transient", o.transient, 0, 1000000000000, "Impacts discarded first (0 to 1e12)")->capture_default_str();
-  add_count(app, "--record", o.record, 1, 1000000000, "Impacts recorded after the transient (1 to 1e9)")->capture_default_str();
+  add_count(app, "--transient", o.transient, 0, 1000000000000, "Impacts discarded first (0 to 1e12)")
+      ->capture_default_str();
+  add_count(app, "--record", o.record, 1, 1000000000, "Impacts recorded after the transient (1 to 1e9)")
+      ->capture_default_str();
   add_count(app, "--ics", o.ics, 1, 1000000000,
             "Initial conditions per kappa (1 to 1e9): tau0 in [0, 1), w0 in [0, 5), from --seed")
       ->capture_default_str();
@@ -50,26 +52,28 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
     s.initial_conditions = o.ics;
     s.zeno = zeno_policy_named(o.zeno);
     s.seed = static_cast<std::uint64_t>(o.seed);
-    const double points = static_cast<double>(s.kappa.n) * static_cast<double>(s.initial_conditions) *
-                          static_cast<double>(s.record);
+    const double points =
+        static_cast<double>(s.kappa.n) * static_cast<double>(s.initial_conditions) * static_cast<double>(s.record);
     if (points > 2e8) {
-      throw error(fmt::format("{} kappa x {} initial conditions x {} records = {:.3g} points: more than the limit "
-                              "of 2e8 (about 10 GB in memory)",
-                              s.kappa.n, s.initial_conditions, s.record, points));
+      throw error(
+          fmt::format("{} kappa x {} initial conditions x {} records = {:.3g} points: more than the limit "
+                      "of 2e8 (about 10 GB in memory)",
+                      s.kappa.n, s.initial_conditions, s.record, points));
     }
     const double impacts = static_cast<double>(s.kappa.n) * static_cast<double>(s.initial_conditions) *
                            (static_cast<double>(s.transient) + static_cast<double>(s.record));
     if (impacts > max_impacts_total) {
-      throw error(fmt::format("{} kappa x {} initial conditions x ({} + {}) impacts = {:.3g} impacts: more than the "
-                              "limit of {:.0e} (hours of work; split the grid)",
-                              s.kappa.n, s.initial_conditions, s.transient, s.record, impacts, max_impacts_total));
+      throw error(
+          fmt::format("{} kappa x {} initial conditions x ({} + {}) impacts = {:.3g} impacts: more than the "
+                      "limit of {:.0e} (hours of work; split the grid)",
+                      s.kappa.n, s.initial_conditions, s.transient, s.record, impacts, max_impacts_total));
     }
     const bool hdf5 = o.out.size() > 3 && o.out.compare(o.out.size() - 3, 3, ".h5") == 0;
     std::unique_ptr<output_file> file = open_output(o.out);
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     progress_bar bar("bifurcation");
-    const brute_force_diagram<Real> d =
-        brute_force(s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+    const brute_force_diagram<Real> d = brute_force(
+        s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
     if (hdf5) {
       hdf5_diagram h{{}, s.initial_conditions, s.record, {}, {}, {}, {}, {}};
       for (std::int64_t k = 0; k < s.kappa.n; ++k) h.kappa.push_back(static_cast<double>(s.kappa[k]));

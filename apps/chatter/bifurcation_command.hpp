@@ -1,10 +1,10 @@
 #pragma once
 // chatter bifurcation: brute-force diagrams over a kappa grid (paper, section 4).
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

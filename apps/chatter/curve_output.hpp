@@ -1,11 +1,10 @@
 #pragma once
 // What the curve subcommands (manifold, discontinuity, icr) share: the tracking options,
 // CSV rows of tracked curves and drawing them in the (tau mod 1, w) plane.
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "chatter/analysis/curve_tracker.hpp"

@@ -1,19 +1,19 @@
 #include "discontinuity_command.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <iostream>
 #include <memory>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/curve_crossings.hpp"
 #include "chatter/analysis/discontinuity_sets.hpp"
 #include "chatter/analysis/invariant_manifold.hpp"
 #include "chatter/sweep/parallel.hpp"
 #include "options.hpp"
-#include "progress.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace chatter::cli {
 
@@ -60,9 +60,12 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         jobs, thread_count(o.threads),
         [&](std::int64_t j) {
           if (j < o.k) {
-            if (with_b) b[j] = discontinuity_set(map, direction::backward, static_cast<int>(j + 1), setup.view, setup.tracking);
+            if (with_b)
+              b[j] = discontinuity_set(map, direction::backward, static_cast<int>(j + 1), setup.view, setup.tracking);
           } else if (j < o.k + k_f) {
-            if (with_f) f[j - o.k] = discontinuity_set(map, direction::forward, static_cast<int>(j - o.k + 1), setup.view, setup.tracking);
+            if (with_f)
+              f[j - o.k] =
+                  discontinuity_set(map, direction::forward, static_cast<int>(j - o.k + 1), setup.view, setup.tracking);
           } else {
             manifold_settings<Real> s;
             s.levels = o.manifold_levels;
@@ -102,14 +105,15 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         const std::string f_range = k_f == o.k ? "" : k_f == 1 ? " (F^1 only)" : fmt::format(" (F: k = 1..{})", k_f);
         plot::figure fig(fmt::format("discontinuity sets{}{}, k = 1..{}{}, \u03ba = {}, r = {}", with_b ? " B^k" : "",
                                      with_f ? " F^k" : "", o.k, f_range, o.kappa, o.r),
-                         {setup.phase_from, setup.phase_from + setup.phase_span, "\u03c4 mod 1"}, {setup.w_min, setup.view.w_max, "w"});
+                         {setup.phase_from, setup.phase_from + setup.phase_span, "\u03c4 mod 1"},
+                         {setup.w_min, setup.view.w_max, "w"});
         // B^k coloured by k (the paper's Figs. 15-17: B^1 blue, B^2 orange, B^3 green, B^4 red), F^k grey.
-        const std::vector<plot::rgb> palette = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
-                                                {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29},
-                                                {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},   {0.74, 0.74, 0.13},
-                                                {0.09, 0.75, 0.81}};
+        const std::vector<plot::rgb> palette = {
+            {0.12, 0.47, 0.71}, {1.0, 0.5, 0.05},   {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74},
+            {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},    {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
         for (int k = 1; k <= k_f; ++k) {
-          if (with_f) add_curve(fig, f[k - 1], {0.6, 0.6, 0.6}, 1.0, setup.phase_from, k == 1 ? (k_f == 1 ? "F^1" : "F^k") : "");
+          if (with_f)
+            add_curve(fig, f[k - 1], {0.6, 0.6, 0.6}, 1.0, setup.phase_from, k == 1 ? (k_f == 1 ? "F^1" : "F^k") : "");
         }
         for (int k = o.k; k >= 1; --k) {  // B^1 on top: the higher sets accumulate onto it
           if (with_b) {
@@ -130,11 +134,13 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
         truncated += c.truncated ? 1 : 0;
       }
     }
-    std::cerr << fmt::format("discontinuity: {} points, {} discontinuities within the sets{}{}\n", points, jumps,
-                             crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "",
-                             truncated > 0 ? fmt::format("; {} curves reached the budget of points or evaluations and are coarser than "
-                                                         "--step (lower --w-max or --k)", truncated)
-                                           : "");
+    std::cerr << fmt::format(
+        "discontinuity: {} points, {} discontinuities within the sets{}{}\n", points, jumps,
+        crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "",
+        truncated > 0 ? fmt::format("; {} curves reached the budget of points or evaluations and are coarser than "
+                                    "--step (lower --w-max or --k)",
+                                    truncated)
+                      : "");
     out << text;
   });
 }

@@ -1,9 +1,9 @@
 #pragma once
 // chatter discontinuity: the sets B^k and F^k and where they cross (paper, section 6; Figs. 13, 14, 17).
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "curve_output.hpp"
 

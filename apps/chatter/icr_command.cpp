@@ -1,9 +1,9 @@
 #include "icr_command.hpp"
 
-#include <fmt/format.h>
-
 #include <iostream>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"
@@ -16,16 +16,17 @@
 namespace chatter::cli {
 
 void setup_icr(CLI::App& app, icr_options& o) {
-  add_kappa(app, o.kappa, "Peak table acceleration in units of g (>= kappa_hat for the region to exist)")
-      ->required();
+  add_kappa(app, o.kappa, "Peak table acceleration in units of g (>= kappa_hat for the region to exist)")->required();
   add_r(app, o.r)->required();
   add_count(app, "--levels", o.levels, 1, 5000,
-                 "Backward iterates of the manifold to search for its return to w = 0 (1 to 5000; default: enough for r, "
-                 "208 at r = 0.8)");
-  CLI::Option* test = app.add_flag("--test", o.test, "Read states 'tau,w' from stdin and tell for each whether it lies in the region");
+            "Backward iterates of the manifold to search for its return to w = 0 (1 to 5000; default: enough for r, "
+            "208 at r = 0.8)");
+  CLI::Option* test =
+      app.add_flag("--test", o.test, "Read states 'tau,w' from stdin and tell for each whether it lies in the region");
   CLI::Option* preimages = add_count(app, "--preimages", o.preimages, 0, 20,
-                 "Write the entry index (0: in the region, j: in its j-th pre-image) on a grid of states, up to this j (0 to 20)")
-      ->excludes(test);
+                                     "Write the entry index (0: in the region, j: in its j-th pre-image) on a grid of "
+                                     "states, up to this j (0 to 20)")
+                               ->excludes(test);
   add_text(app, "--grid", o.grid, "Cells NXxNY of --preimages: one period of phase from tau_C, w in (0, --w-max]")
       ->capture_default_str()
       ->needs(preimages);
@@ -34,7 +35,8 @@ void setup_icr(CLI::App& app, icr_options& o) {
   add_threads(app, o.threads, "--preimages")->needs(preimages);
   add_figure(app, o.plot, "Draw the region's border (and with --preimages the grid, coloured by index)");
   app.footer(
-      "The region: states between the zero-velocity line and the arc of the invariant manifold from (tau_D, 0) back to\n"
+      "The region: states between the zero-velocity line and the arc of the invariant manifold from (tau_D, 0) back "
+      "to\n"
       "its first return to w = 0 at (tau_C, 0); it exists for kappa >= kappa_hat. Writes its border 'tau,phase,w'\n"
       "(absolute tau from tau_D down to tau_C) with tau_C and the area on stderr; with --test the rows\n"
       "'tau,w,border,dynamic,entry' (inside by the border, inside by the dynamics: the ball comes to rest before the\n"
@@ -56,7 +58,8 @@ std::pair<int, int> parse_cells(const std::string& text) {
 void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
   with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
-    if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the region needs a detachment phase, kappa > 1");
+    if (!(p.kappa() > Real(1)))
+      throw error("--kappa '" + o.kappa + "': the region needs a detachment phase, kappa > 1");
     const double w_max = parse_option<double>("--w-max", o.w_max);
     if (!(w_max > 0)) throw error("--w-max '" + o.w_max + "': must be > 0");
     const auto [nx, ny] = parse_cells(o.grid);
@@ -66,10 +69,11 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
     const impact_map<Real> map(p);
     const auto icr = find_chattering_region(map, o.levels);
     if (!icr) {
-      throw error(fmt::format("--kappa '{}': the invariant manifold from (tau_D, 0) does not come back to w = 0 within {} "
-                              "levels, so there is no invariant chattering region (it exists for kappa >= kappa_hat; "
-                              "chatter threshold gives kappa_hat)",
-                              o.kappa, o.levels > 0 ? o.levels : chattering_region_levels(map, Real(1) / 1000)));
+      throw error(
+          fmt::format("--kappa '{}': the invariant manifold from (tau_D, 0) does not come back to w = 0 within {} "
+                      "levels, so there is no invariant chattering region (it exists for kappa >= kappa_hat; "
+                      "chatter threshold gives kappa_hat)",
+                      o.kappa, o.levels > 0 ? o.levels : chattering_region_levels(map, Real(1) / 1000)));
     }
     const double tau_c = static_cast<double>(icr->tau_c);
     std::string text;
@@ -102,11 +106,12 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
     }
     if (figure_file) {
       const double from = std::floor((tau_c - 0.02) * 20) / 20;  // the region whole: tau_C < tau_D < tau_C + 1
-      plot::figure f(fmt::format("invariant chattering region{}, \u03ba = {}, r = {}",
-                                 o.preimages > 0 ? fmt::format(" and its first {} pre-images", o.preimages) : "", o.kappa, o.r),
-                     {from, from + 1, "\u03c4 (periods; the region spans from \u03c4C to \u03c4D)"}, {0, w_max, "w"});
-      const std::vector<plot::rgb> colours = {{0.15, 0.3, 0.75}, {0.95, 0.55, 0.1}, {0.2, 0.65, 0.25},
-                                              {0.8, 0.15, 0.15}, {0.55, 0.35, 0.7}};
+      plot::figure f(
+          fmt::format("invariant chattering region{}, \u03ba = {}, r = {}",
+                      o.preimages > 0 ? fmt::format(" and its first {} pre-images", o.preimages) : "", o.kappa, o.r),
+          {from, from + 1, "\u03c4 (periods; the region spans from \u03c4C to \u03c4D)"}, {0, w_max, "w"});
+      const std::vector<plot::rgb> colours = {
+          {0.15, 0.3, 0.75}, {0.95, 0.55, 0.1}, {0.2, 0.65, 0.25}, {0.8, 0.15, 0.15}, {0.55, 0.35, 0.7}};
       for (int index = 0; index <= o.preimages; ++index) {
         std::vector<double> x, y;
         for (int j = 0; j < ny; ++j) {

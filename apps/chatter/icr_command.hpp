@@ -1,9 +1,9 @@
 #pragma once
 // chatter icr: the invariant chattering region, membership and its pre-images (paper, section 5; Figs. 10, 11).
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

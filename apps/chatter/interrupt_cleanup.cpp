@@ -1,11 +1,11 @@
 #include "interrupt_cleanup.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-
 #include <array>
 #include <atomic>
 #include <csignal>
+
+#include <signal.h>
+#include <unistd.h>
 
 namespace chatter::cli {
 

@@ -1,9 +1,9 @@
 #include "lambda_command.hpp"
 
-#include <fmt/format.h>
-
 #include <memory>
 #include <ostream>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/lambda_map.hpp"
 #include "chatter/plot/figure.hpp"
@@ -56,8 +56,8 @@ void run_lambda(const lambda_options& o, std::ostream& out) {
       l.push_back(x);
       f.push_back(lambda_map(x, r));
     }
-    plot::figure fig(fmt::format("\u03bb-map, r = {}: fixed point \u03bb\u221e = {:.6f}", o.r, inf), {0, 0.62, "\u03bb"},
-                     {0, 0.8, "f(\u03bb)"});
+    plot::figure fig(fmt::format("\u03bb-map, r = {}: fixed point \u03bb\u221e = {:.6f}", o.r, inf),
+                     {0, 0.62, "\u03bb"}, {0, 0.8, "f(\u03bb)"});
     fig.line(l, l, {0.6, 0.6, 0.6}, 1.2, "diagonal");
     fig.line(l, f, {0.1, 0.25, 0.8}, 2.0, "f");
     fig.points({inf}, {inf}, {0.8, 0.1, 0.1}, 5.0, "\u03bb\u221e");

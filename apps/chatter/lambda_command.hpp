@@ -1,9 +1,9 @@
 #pragma once
 // chatter lambda: the lambda-map f, its fixed point lambda_inf and the invariant parabola.
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

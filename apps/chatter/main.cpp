@@ -1,24 +1,24 @@
 // chatter: the command line. Each subcommand has an options struct, a setup
 // function and a run function; exceptions become exit codes here alone:
 // 0 success, 2 bad input (one 'error:' line on standard error), 3 internal error.
-#include <CLI/CLI.hpp>
-
 #include <cerrno>
 #include <cstring>
 #include <iostream>
 #include <string>
 
-#include "chatter/error.hpp"
+#include <CLI/CLI.hpp>
+
 #include "bifurcation_command.hpp"
 #include "build_info.hpp"
+#include "chatter/error.hpp"
 #include "discontinuity_command.hpp"
 #include "icr_command.hpp"
 #include "interrupt_cleanup.hpp"
 #include "lambda_command.hpp"
 #include "manifold_command.hpp"
 #include "map_command.hpp"
-#include "output_file.hpp"
 #include "orbit_command.hpp"
+#include "output_file.hpp"
 #include "periodic_command.hpp"
 #include "return_number_command.hpp"
 #include "simulate_command.hpp"
@@ -36,7 +36,8 @@ void reject_unknown_subcommand(const CLI::App& app, int argc, char** argv) {
     if (sub->get_name() == argv[1]) return;
     names += (names.empty() ? "" : ", ") + sub->get_name();
   }
-  if (first[0] == '-') throw chatter::error("'" + first + "' is not an option of chatter; give a subcommand first: " + names);
+  if (first[0] == '-')
+    throw chatter::error("'" + first + "' is not an option of chatter; give a subcommand first: " + names);
   throw chatter::error("'" + first + "' is not a subcommand; give one of " + names);
 }
 
@@ -96,14 +97,16 @@ int main(int argc, char** argv) {
   CLI::App* orbit_app = app.add_subcommand("orbit", "The impact sequence from one state");
   setup_orbit(*orbit_app, orbit);
   bifurcation_options bifurcation;
-  setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"), bifurcation);
+  setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"),
+                    bifurcation);
   lambda_options lambda;
   setup_lambda(*app.add_subcommand("lambda", "The lambda-map, its fixed point and the invariant parabola"), lambda);
   periodic_options periodic;
   setup_periodic(*app.add_subcommand("periodic", "Period-1 orbits with integer flight times and their bifurcations"),
                  periodic);
   manifold_options manifold;
-  setup_manifold(*app.add_subcommand("manifold", "The invariant manifold from the detachment point (tau_D, 0)"), manifold);
+  setup_manifold(*app.add_subcommand("manifold", "The invariant manifold from the detachment point (tau_D, 0)"),
+                 manifold);
   discontinuity_options discontinuity;
   setup_discontinuity(*app.add_subcommand("discontinuity", "The discontinuity sets B^k and F^k and their crossings"),
                       discontinuity);

@@ -1,10 +1,10 @@
 #include "manifold_command.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <iostream>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/invariant_manifold.hpp"
 #include "options.hpp"
@@ -26,8 +26,9 @@ std::string power_of_two_text(int e) {
 void setup_manifold(CLI::App& app, manifold_options& o) {
   add_kappa(app, o.kappa, "Peak table acceleration in units of g, > 1")->required();
   add_r(app, o.r)->required();
-  add_count(app, "--levels", o.levels, 1, 400, "Backward iterates of the fundamental domain on the invariant parabola (1 to 400); the curve grows by "
-                 "1 / (1 - Theta_inf) per level, 1.14 at r = 0.8 but 1.03 at r = 0.95")
+  add_count(app, "--levels", o.levels, 1, 400,
+            "Backward iterates of the fundamental domain on the invariant parabola (1 to 400); the curve grows by "
+            "1 / (1 - Theta_inf) per level, 1.14 at r = 0.8 but 1.03 at r = 0.95")
       ->capture_default_str();
   add_text(app, "--seed-distance", o.seed_distance, "Distance tau_D - tau where the fundamental domain starts")
       ->capture_default_str();
@@ -56,9 +57,10 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
     const int e = min_seed_distance_exponent<Real>();
     using std::ldexp;
     if (!(s.seed_distance >= ldexp(Real(1), e) && s.seed_distance <= Real(1) / 10)) {
-      throw error(fmt::format("--seed-distance '{}': must lie in [2^{} (about {}), 0.1] at --precision {}: the manifold's "
-                              "points have w ~ d^2, which must be a normal number",
-                              o.seed_distance, e, power_of_two_text(e), o.precision));
+      throw error(
+          fmt::format("--seed-distance '{}': must lie in [2^{} (about {}), 0.1] at --precision {}: the manifold's "
+                      "points have w ~ d^2, which must be a normal number",
+                      o.seed_distance, e, power_of_two_text(e), o.precision));
     }
     progress_bar bar("manifold");
     s.tracking.progress = [&](double fraction) { bar.update_fraction(fraction); };
@@ -73,16 +75,18 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
       }
     }
     if (figure_file) {
-      plot::figure f(fmt::format("invariant manifold from (\u03c4D, 0), \u03ba = {}, r = {}: {} backward iterates", o.kappa,
-                                 o.r, o.levels),
-                     {setup.phase_from, setup.phase_from + setup.phase_span, "\u03c4 mod 1"}, {setup.w_min, setup.view.w_max, "w"});
+      plot::figure f(fmt::format("invariant manifold from (\u03c4D, 0), \u03ba = {}, r = {}: {} backward iterates",
+                                 o.kappa, o.r, o.levels),
+                     {setup.phase_from, setup.phase_from + setup.phase_span, "\u03c4 mod 1"},
+                     {setup.w_min, setup.view.w_max, "w"});
       add_curve(f, c, {0.05, 0.05, 0.05}, 1.0, setup.phase_from, "manifold");
       const double tau_d = static_cast<double>(map.phases().tau_d);
       f.points({tau_d - std::floor(tau_d - setup.phase_from)}, {0.0}, {0.85, 0.1, 0.1}, 5.0, "(\u03c4D, 0)");
       save_figure(f, *figure_file);
     }
     std::cerr << fmt::format("manifold: {} branches, {} points, {} discontinuities, {} evaluations{}\n",
-                             c.branches.size(), c.points(), c.jumps, c.evaluations, c.truncated ? ", truncated at the budget of points or evaluations" : "");
+                             c.branches.size(), c.points(), c.jumps, c.evaluations,
+                             c.truncated ? ", truncated at the budget of points or evaluations" : "");
     out << text;
   });
 }

@@ -1,9 +1,9 @@
 #pragma once
 // chatter manifold: the invariant manifold from the detachment point (paper, section 5; Figs. 8, 9).
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "curve_output.hpp"
 

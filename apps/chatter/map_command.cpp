@@ -1,11 +1,11 @@
 #include "map_command.hpp"
 
-#include <fmt/format.h>
-
 #include <cstdint>
 #include <istream>
 #include <memory>
 #include <ostream>
+
+#include <fmt/format.h>
 
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
@@ -55,9 +55,9 @@ void run_map(const map_options& o, std::istream& in, std::ostream& out) {
       double top = 0;
       for (double w : w0) top = std::max(top, w);
       for (double w : w1) top = std::max(top, w);
-      plot::figure f(fmt::format("{}: \u03ba = {}, r = {}, {} states", o.inverse ? "P^-1" : "P", o.kappa, o.r,
-                                 states.size()),
-                     {0, 1, "\u03c4 mod 1"}, {-0.02 * (top + 0.01), 1.05 * top + 0.01, "w"});
+      plot::figure f(
+          fmt::format("{}: \u03ba = {}, r = {}, {} states", o.inverse ? "P^-1" : "P", o.kappa, o.r, states.size()),
+          {0, 1, "\u03c4 mod 1"}, {-0.02 * (top + 0.01), 1.05 * top + 0.01, "w"});
       f.points(x0, w0, {0.6, 0.6, 0.6}, 2.0, "states");
       f.points(x1, w1, {0.1, 0.25, 0.8}, 2.0, "images");
       save_figure(f, *figure_file);

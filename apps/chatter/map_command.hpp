@@ -1,9 +1,9 @@
 #pragma once
 // chatter map: one exact step of P (or P^-1) for each state read from standard input.
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

@@ -8,7 +8,8 @@ namespace {
 
 // The rule of every whole-number option: digits, an optional '-', no leading zeros.
 std::string whole_number_error(const std::string& text, std::int64_t lo, std::int64_t hi) {
-  const std::string rule = "'" + text + "' is not a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  const std::string rule =
+      "'" + text + "' is not a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
   const std::string_view digits = text.size() > 0 && text[0] == '-' ? std::string_view(text).substr(1) : text;
   if (digits.empty() || (digits.size() > 1 && digits[0] == '0')) return rule;
   for (char c : digits) {
@@ -25,8 +26,8 @@ CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
           "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]"};
 }
 
-const CLI::Validator not_empty{[](std::string& text) { return text.empty() ? std::string("an empty value") : std::string(); },
-                               ""};
+const CLI::Validator not_empty{
+    [](std::string& text) { return text.empty() ? std::string("an empty value") : std::string(); }, ""};
 
 }  // namespace
 
@@ -49,12 +50,11 @@ CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value
   return app.add_option(name, value, help)->check(not_empty);
 }
 
-CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value, const std::vector<std::string>& names,
-                        const std::string& help) {
+CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value,
+                        const std::vector<std::string>& names, const std::string& help) {
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  return app
-      .add_option(name, value, help)
+  return app.add_option(name, value, help)
       ->check(CLI::Validator(
           [names, list](std::string& text) {
             for (const std::string& n : names) {
@@ -69,7 +69,9 @@ CLI::Option* add_kappa(CLI::App& app, std::string& value, const std::string& hel
   return add_text(app, "--kappa", value, help);
 }
 
-CLI::Option* add_r(CLI::App& app, std::string& value, const std::string& help) { return add_text(app, "--r", value, help); }
+CLI::Option* add_r(CLI::App& app, std::string& value, const std::string& help) {
+  return add_text(app, "--r", value, help);
+}
 
 CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what) {
   return add_count(app, "--threads", value, 0, max_threads,

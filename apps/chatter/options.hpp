@@ -3,13 +3,13 @@
 // name, help and rule; each parse_* reads a value at the chosen precision with an error that
 // names the option, the value and the rule. Every subcommand goes through these, so the same
 // malformed value gets the same answer everywhere.
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/chatter.hpp"
@@ -21,7 +21,7 @@ namespace chatter::cli {
 
 // Work a single run may be asked for, checked before it starts (and stated in --help).
 inline constexpr std::int64_t max_grid_points = 1000000000;  // points of A:B:N
-inline constexpr double max_impacts_total = 1e11;             // impacts of a sweep, about an hour
+inline constexpr double max_impacts_total = 1e11;            // impacts of a sweep, about an hour
 
 // ---------------------------------------------------------------- declaring options
 
@@ -35,8 +35,8 @@ CLI::Option* add_count(CLI::App& app, const std::string& name, int& value, int l
 CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value, const std::string& help);
 
 // One of the names (the first line of --help lists them).
-CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value, const std::vector<std::string>& names,
-                        const std::string& help);
+CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value,
+                        const std::vector<std::string>& names, const std::string& help);
 
 // The model: --kappa (help says what the subcommand needs of it) and --r (0 < r < 1).
 CLI::Option* add_kappa(CLI::App& app, std::string& value, const std::string& help);

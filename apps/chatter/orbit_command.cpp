@@ -1,16 +1,16 @@
 #include "orbit_command.hpp"
 
-#include <fmt/format.h>
-
 #include <memory>
 #include <ostream>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "chatter/analysis/proven_orbit.hpp"
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
-#include "progress.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace chatter::cli {
 
@@ -54,7 +54,8 @@ std::vector<double> reduced_phases(const std::vector<step_result<ball>>& steps, 
 }
 
 void run_proven(const orbit_options& o, std::ostream& out) {
-  if (o.zeno == "underflow") throw error("--zeno underflow: a floating-point artefact, not available with --precision auto");
+  if (o.zeno == "underflow")
+    throw error("--zeno underflow: a floating-point artefact, not available with --precision auto");
   if (o.impacts > 100000) {
     throw error("-n " + std::to_string(o.impacts) + ": at most 100000 impacts with --precision auto");
   }
@@ -64,8 +65,10 @@ void run_proven(const orbit_options& o, std::ostream& out) {
   proven_orbit_request q;
   q.kappa = one("--kappa", o.kappa, valid_kappa_enclosure, parameters<double>::kappa_rule);
   q.r = one("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
-  q.tau = one("--tau", o.tau, [](const ball&) { return true; }, "");
-  q.w = one("--w", o.w, [](const ball& w) { return !(w < ball(0)); }, "w must be >= 0");
+  q.tau = one(
+      "--tau", o.tau, [](const ball&) { return true; }, "");
+  q.w = one(
+      "--w", o.w, [](const ball& w) { return !(w < ball(0)); }, "w must be >= 0");
   q.impacts = o.impacts;
   q.policy = zeno_policy_named(o.zeno);
   q.inverse = o.inverse;
@@ -87,18 +90,20 @@ void run_proven(const orbit_options& o, std::ostream& out) {
   constexpr int shown = 25;  // at most; Arb prints only the digits the radius leaves correct
   if (o.summary) {
     out << fmt::format("impacts={} tau={} w={} event={} digits={} proven={}\n", p.end.steps,
-                       midpoint_text(p.end.state.tau, shown), midpoint_text(p.end.state.w, shown), to_string(p.end.last),
-                       p.digits, p.proven ? 1 : 0);
+                       midpoint_text(p.end.state.tau, shown), midpoint_text(p.end.state.w, shown),
+                       to_string(p.end.last), p.digits, p.proven ? 1 : 0);
   } else {
     fmt::memory_buffer buffer;
-    fmt::format_to(std::back_inserter(buffer),
-                   "n,tau,tau_radius,w,w_radius,flight_time,flight_time_radius,event,tail_impacts\n0,{},{},{},{},0,0,start,0\n",
-                   o.tau, radius_text(q.tau.enclose()), o.w, radius_text(q.w.enclose()));
+    fmt::format_to(
+        std::back_inserter(buffer),
+        "n,tau,tau_radius,w,w_radius,flight_time,flight_time_radius,event,tail_impacts\n0,{},{},{},{},0,0,start,0\n",
+        o.tau, radius_text(q.tau.enclose()), o.w, radius_text(q.w.enclose()));
     for (std::size_t i = 0; i < p.steps.size(); ++i) {
       const step_result<ball>& s = p.steps[i];
-      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{},{}\n", i + 1, midpoint_text(s.state.tau, shown),
-                     radius_text(s.state.tau), midpoint_text(s.state.w, shown), radius_text(s.state.w),
-                     midpoint_text(s.flight_time, shown), radius_text(s.flight_time), to_string(s.what), s.tail_impacts);
+      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{},{}\n", i + 1,
+                     midpoint_text(s.state.tau, shown), radius_text(s.state.tau), midpoint_text(s.state.w, shown),
+                     radius_text(s.state.w), midpoint_text(s.flight_time, shown), radius_text(s.flight_time),
+                     to_string(s.what), s.tail_impacts);
     }
     out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
   }
@@ -141,8 +146,8 @@ void run_orbit(const orbit_options& o, std::ostream& out, const CLI::App& app) {
     auto step = [&](const impact_state<Real>& x) { return o.inverse ? map.backward(x) : forward(x); };
     if (o.summary) {
       keep(x0);
-      const orbit_end<Real> end = iterate_periodic<Real>(
-          step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
+      const orbit_end<Real> end =
+          iterate_periodic<Real>(step, x0, o.impacts, [&](std::int64_t n, const step_result<Real>& r) {
             keep(r.state);
             report(n);
           });

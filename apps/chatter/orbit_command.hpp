@@ -1,10 +1,10 @@
 #pragma once
 // chatter orbit: the impact sequence from one initial state.
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

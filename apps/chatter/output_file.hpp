@@ -33,10 +33,10 @@ class output_file {
   void commit();
 
  private:
-  std::string path_;       // as given, for messages
-  std::string target_;     // the file replaced: path_ with symbolic links followed
-  std::string temporary_;  // target_ itself when writing directly
-  bool direct_ = false;    // a FIFO or device: no temporary, no rename
+  std::string path_;                              // as given, for messages
+  std::string target_;                            // the file replaced: path_ with symbolic links followed
+  std::string temporary_;                         // target_ itself when writing directly
+  bool direct_ = false;                           // a FIFO or device: no temporary, no rename
   std::unique_ptr<interrupt_cleanup> on_signal_;  // removes the temporary if a signal stops the run
   std::ofstream out_;
   bool committed_ = false;

@@ -1,11 +1,11 @@
 #include "periodic_command.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <memory>
 #include <ostream>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/periodic_orbits.hpp"
 #include "chatter/plot/figure.hpp"
@@ -16,14 +16,18 @@ namespace chatter::cli {
 
 void setup_periodic(CLI::App& app, periodic_options& o) {
   add_r(app, o.r)->required();
-  CLI::Option* kappa = add_kappa(app, o.kappa, "Give the orbits at this kappa (without: the table of bifurcation values)");
-  CLI::Option* orbit =
-      add_text(app, "--orbit", o.orbit, "With --kappa and --from: an orbit of P impacts in M periods (P:M), by Newton's method")
-          ->needs(kappa);
+  CLI::Option* kappa =
+      add_kappa(app, o.kappa, "Give the orbits at this kappa (without: the table of bifurcation values)");
+  CLI::Option* orbit = add_text(app, "--orbit", o.orbit,
+                                "With --kappa and --from: an orbit of P impacts in M periods (P:M), by Newton's method")
+                           ->needs(kappa);
   CLI::Option* from = add_text(app, "--from", o.from, "Start TAU,W of --orbit's Newton iteration")->needs(orbit);
   orbit->needs(from);
-  add_figure(app, o.plot, "Without --kappa: draw where each stripe n exists and is stable (PNG or SVG)")->excludes(kappa);
-  add_count(app, "--n-max", o.n_max, 1, 1000, "Largest flight time n (1 to 1000)")->capture_default_str()->excludes(orbit);
+  add_figure(app, o.plot, "Without --kappa: draw where each stripe n exists and is stable (PNG or SVG)")
+      ->excludes(kappa);
+  add_count(app, "--n-max", o.n_max, 1, 1000, "Largest flight time n (1 to 1000)")
+      ->capture_default_str()
+      ->excludes(orbit);
   app.footer(
       "Without --kappa: 'n,kappa_sn,kappa_pd,w' - the period-1 orbit with flight time n exists from kappa_sn(n) =\n"
       "n pi (1-r)/(1+r) and its stable branch period-doubles at kappa_pd(n); w = 2 r n / (1 + r).\n"

@@ -1,9 +1,9 @@
 #pragma once
 // chatter periodic: period-1 orbits with integer flight times, their stability and bifurcation values.
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

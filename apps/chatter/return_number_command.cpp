@@ -1,12 +1,12 @@
 #include "return_number_command.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <ostream>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/analysis/return_number.hpp"
@@ -14,7 +14,6 @@
 #include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
-#include "options.hpp"
 
 namespace chatter::cli {
 
@@ -107,9 +106,10 @@ constexpr double max_proven_impacts = 1e8;  // on balls an impact costs 40 us to
 void check_work(const return_number_options& o, std::int64_t points, double limit) {
   const double impacts = static_cast<double>(points) * static_cast<double>(o.max_impacts + 1);
   if (impacts > limit) {
-    throw error(fmt::format("--kappa '{}' with --max-impacts {}: {} points x {} impacts = {:.3g}, more than the limit "
-                            "of {:.0e} for --precision {}",
-                            o.kappa, o.max_impacts, points, o.max_impacts + 1, impacts, limit, o.precision));
+    throw error(
+        fmt::format("--kappa '{}' with --max-impacts {}: {} points x {} impacts = {:.3g}, more than the limit "
+                    "of {:.0e} for --precision {}",
+                    o.kappa, o.max_impacts, points, o.max_impacts + 1, impacts, limit, o.precision));
   }
 }
 
@@ -121,10 +121,11 @@ void check_memory(const return_number_options& o, std::int64_t points, unsigned 
   const double orbits = static_cast<double>(std::min<std::int64_t>(points, threads));
   const double bytes = orbits * static_cast<double>(o.max_impacts + 1) * static_cast<double>(sizeof(impact_state<Low>));
   if (bytes > max_kept_orbit_bytes) {
-    throw error(fmt::format("--max-impacts {}: {:.0f} {} of up to {} impacts at {} bytes each, kept at once, need {:.3g} GiB, "
-                            "more than 2 GiB (fewer --threads or a smaller R_max)",
-                            o.max_impacts, orbits, orbits == 1 ? "orbit" : "orbits", o.max_impacts + 1,
-                            sizeof(impact_state<Low>), bytes / (1 << 30)));
+    throw error(
+        fmt::format("--max-impacts {}: {:.0f} {} of up to {} impacts at {} bytes each, kept at once, need {:.3g} GiB, "
+                    "more than 2 GiB (fewer --threads or a smaller R_max)",
+                    o.max_impacts, orbits, orbits == 1 ? "orbit" : "orbits", o.max_impacts + 1,
+                    sizeof(impact_state<Low>), bytes / (1 << 30)));
   }
 }
 
@@ -141,15 +142,16 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
   progress_bar bar("return-number");
   // One kappa: progress within its orbits; a grid: kappa by kappa.
   const std::vector<return_number_result<Low>> results =
-      grid.n == 1 ? std::vector<return_number_result<Low>>{[&] {
-        const precision_scope<High> scope(high_digits);
-        const return_number_result<Low> one =
-            return_number<Low, High>(grid.first, r, o.max_impacts, [&](double f) { bar.update_fraction(f); });
-        bar.update_fraction(1);
-        return one;
-      }()}
-                  : return_number_sweep<Low, High>(grid, r, o.max_impacts, high_digits, threads,
-                                                   [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+      grid.n == 1
+          ? std::vector<return_number_result<Low>>{[&] {
+              const precision_scope<High> scope(high_digits);
+              const return_number_result<Low> one =
+                  return_number<Low, High>(grid.first, r, o.max_impacts, [&](double f) { bar.update_fraction(f); });
+              bar.update_fraction(1);
+              return one;
+            }()}
+          : return_number_sweep<Low, High>(grid, r, o.max_impacts, high_digits, threads,
+                                           [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
 
   fmt::memory_buffer text;
@@ -193,24 +195,26 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
   const double n = static_cast<double>(results.size());
   std::cerr << fmt::format(
       "return-number: {} kappa values, {} returned within R_max = {}, {} no return; converged in {}: {} ({:.1f}%)\n",
-      results.size(), returned, o.max_impacts, no_return, o.precision, converged, 100.0 * static_cast<double>(converged) / n);
+      results.size(), returned, o.max_impacts, no_return, o.precision, converged,
+      100.0 * static_cast<double>(converged) / n);
 }
 
-
 void run_proven(const return_number_options& o, std::ostream& out) {
-  const decimal_parameter r = parse_decimal_values("--r", o.r, false, valid_r_enclosure, parameters<double>::r_rule).front();
+  const decimal_parameter r =
+      parse_decimal_values("--r", o.r, false, valid_r_enclosure, parameters<double>::r_rule).front();
   const std::vector<decimal_parameter> kappa =
       parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure, lift_off_rule);
   check_work(o, static_cast<std::int64_t>(kappa.size()), max_proven_impacts);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
-  const std::vector<proven_return> results = proven_return_number_sweep(
-      kappa, r, o.max_impacts, precision_ladder{o.max_digits, 0}, thread_count(o.threads),
-      [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+  const std::vector<proven_return> results =
+      proven_return_number_sweep(kappa, r, o.max_impacts, precision_ladder{o.max_digits, 0}, thread_count(o.threads),
+                                 [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
   fmt::memory_buffer text;
-  fmt::format_to(std::back_inserter(text), "kappa,R,status,proven,digits,tau_inf,tau_inf_radius,period,impacts,reason\n");
+  fmt::format_to(std::back_inserter(text),
+                 "kappa,R,status,proven,digits,tau_inf,tau_inf_radius,period,impacts,reason\n");
   std::int64_t proven = 0, returned = 0, no_return = 0;
   int most_digits = 0;
   return_number_points points;
@@ -222,7 +226,8 @@ void run_proven(const return_number_options& o, std::ostream& out) {
       return midpoint_text(kappa[i].enclose(), 17);
     }();
     std::string reason = x.reason;
-    for (char& c : reason) if (c == ',') c = ';';
+    for (char& c : reason)
+      if (c == ',') c = ';';
     fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{},{},{},{}\n", k, ret ? std::to_string(x.R) : "",
                    to_string(x.status), x.proven ? 1 : 0, x.digits, ret ? midpoint_text(x.tau_inf, 25) : "",
                    ret ? radius_text(x.tau_inf) : "", ret ? std::to_string(x.period) : "", x.impacts, reason);
@@ -243,8 +248,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
     points.draw(*figure_file,
                 fmt::format("proven return number R, r = {}, R_max = {}: {} of {} proven", o.r, o.max_impacts, proven,
                             results.size()),
-                kappa.front().estimate(), kappa.back().estimate(), o.max_impacts, "proven R", "",
-                "proven no return");
+                kappa.front().estimate(), kappa.back().estimate(), o.max_impacts, "proven R", "", "proven no return");
   }
   std::ostream& sink = file ? file->stream() : out;
   sink.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -268,8 +272,8 @@ void run_return_number(const return_number_options& o, std::ostream& out, const 
   const precision_scope<mpfr_dynamic> scope(high.name == "mpfr" ? high.digits10 : 50U);
   with_precision<true>(low, [&]<class Low>() {
     with_precision<true>(high, [&]<class High>() {
-      if constexpr (!std::is_same_v<Low, mpfr_dynamic> && !std::is_same_v<Low, mpfr50> && !std::is_same_v<High, mpfr50> &&
-                    !std::is_same_v<High, double> &&
+      if constexpr (!std::is_same_v<Low, mpfr_dynamic> && !std::is_same_v<Low, mpfr50> &&
+                    !std::is_same_v<High, mpfr50> && !std::is_same_v<High, double> &&
                     (runtime_precision<High>::value ||
                      std::numeric_limits<High>::digits > std::numeric_limits<Low>::digits)) {
         run_pair<Low, High>(o, high.digits10, out);

@@ -1,10 +1,10 @@
 #pragma once
 // chatter return-number: the return number R(kappa) of the detachment trajectory (Fig. 12),
 // each value with its reliability from a second, higher precision, or proven on balls (auto).
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 

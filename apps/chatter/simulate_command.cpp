@@ -1,15 +1,15 @@
 #include "simulate_command.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <memory>
 #include <ostream>
 
+#include <fmt/format.h>
+
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
-#include "progress.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace chatter::cli {
 
@@ -24,7 +24,8 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   add_text(app, "--t-end", o.t_end, "Duration in excitation periods (> 0)")->required();
   add_text(app, "--t0", o.t0, "Start time (phase) in periods; the run covers [t0, t0 + t-end]")->capture_default_str();
   add_text(app, "--x0", o.x0, "Initial gap xi at t = 0 (0 to 1e12, dimensionless)")->capture_default_str();
-  add_text(app, "--v0", o.v0, "Initial relative velocity w at t = 0 (-1e6 to 1e6, dimensionless)")->capture_default_str();
+  add_text(app, "--v0", o.v0, "Initial relative velocity w at t = 0 (-1e6 to 1e6, dimensionless)")
+      ->capture_default_str();
   add_zeno(app, o.zeno, "Accumulation points of --method event: resolve, stall or underflow");
   add_count(app, "--samples", o.samples, 1, 100000000, "Samples of the time series (1 to 1e8)")->capture_default_str();
   add_output(app, "--out", o.out, "Write the time series here (CSV) instead of to standard output");
@@ -94,7 +95,6 @@ void write_sample(result& r, const units& u, double t, double gap, double veloci
   }
   text += '\n';
 }
-
 
 result simulate_event(const simulate_options& o, const parameters<double>& p, double t0, double t_end, double x0,
                       double v0, const units& u) {
@@ -183,10 +183,11 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
   const double t_end = positive("--t-end", o.t_end);
   // Beyond these a flight spans more than 1e6 periods, where double no longer resolves the phase.
-  const double x0 = parse_checked<double>("--x0", o.x0, [&](double x) { return x >= 0 && x <= 1e12 && !is_negative_decimal(o.x0); },
-                                          "the initial gap must lie in [0, 1e12]");
-  const double v0 = parse_checked<double>("--v0", o.v0, [](double v) { return std::abs(v) <= 1e6; },
-                                          "the initial velocity must lie in [-1e6, 1e6]");
+  const double x0 = parse_checked<double>(
+      "--x0", o.x0, [&](double x) { return x >= 0 && x <= 1e12 && !is_negative_decimal(o.x0); },
+      "the initial gap must lie in [0, 1e12]");
+  const double v0 = parse_checked<double>(
+      "--v0", o.v0, [](double v) { return std::abs(v) <= 1e6; }, "the initial velocity must lie in [-1e6, 1e6]");
   const double t0 = parse_option<double>("--t0", o.t0);
   const units u = parse_units(o);
   if (moreau) positive("--h", o.h);
@@ -194,8 +195,7 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   std::unique_ptr<output_file> series_file = open_output(o.out);
   std::unique_ptr<output_file> impacts_file = open_output(o.impacts);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
-  const result r =
-      moreau ? simulate_moreau(o, p, t0, t_end, x0, v0, u) : simulate_event(o, p, t0, t_end, x0, v0, u);
+  const result r = moreau ? simulate_moreau(o, p, t0, t_end, x0, v0, u) : simulate_event(o, p, t0, t_end, x0, v0, u);
   if (series_file) {
     series_file->stream() << r.series;
     series_file->commit();

@@ -1,10 +1,10 @@
 #pragma once
 // chatter simulate: the motion in time, exact (event-driven) or by Moreau's time-stepping.
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 
@@ -24,8 +24,8 @@ struct simulate_options {
   std::string impacts;
   std::string plot;
   bool summary = false;
-  std::string g;      // dimensional output: gravity [m/s^2]
-  std::string omega;  // and excitation frequency [rad/s]
+  std::string g;          // dimensional output: gravity [m/s^2]
+  std::string omega;      // and excitation frequency [rad/s]
   std::string amplitude;  // table amplitude A [m]: with --g and --omega, instead of --kappa
 };
 

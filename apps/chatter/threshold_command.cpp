@@ -1,10 +1,10 @@
 #include "threshold_command.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <memory>
 #include <ostream>
+
+#include <fmt/format.h>
 
 #include "chatter/analysis/proven_threshold.hpp"
 #include "chatter/analysis/threshold.hpp"
@@ -13,7 +13,6 @@
 #include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
-#include "options.hpp"
 
 namespace chatter::cli {
 
@@ -94,13 +93,12 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       grid.n, grid.n > 1 ? thread_count(o.threads) : 1U,
       [&](std::int64_t i) {
         const precision_scope<Real> worker(digits10);
-        brackets[static_cast<std::size_t>(i)] =
-            at_r(o.r, grid.n, static_cast<double>(grid[i]), [&] {
-              // One r: progress within its bisection; a grid: r by r.
-              return kappa_hat<Real>(grid[i], bits, {}, grid.n == 1 ? std::function<void(double)>([&](double f) {
-                bar.update_fraction(f);
-              }) : std::function<void(double)>());
-            });
+        brackets[static_cast<std::size_t>(i)] = at_r(o.r, grid.n, static_cast<double>(grid[i]), [&] {
+          // One r: progress within its bisection; a grid: r by r.
+          return kappa_hat<Real>(grid[i], bits, {},
+                                 grid.n == 1 ? std::function<void(double)>([&](double f) { bar.update_fraction(f); })
+                                             : std::function<void(double)>());
+        });
       },
       [&](std::int64_t done) { bar.update(done, grid.n); });
   bar.finish();
@@ -117,9 +115,9 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
   if (figure_file) {
     double top = 1;
     for (double k : ks) top = std::max(top, k);
-    plot::figure f(fmt::format("threshold κ̂(r): the detachment trajectory stops resting before τ_D + 1 ({})",
-                               o.precision),
-                   {0, 1, "r"}, {1, top + 0.1, "κ̂"});
+    plot::figure f(
+        fmt::format("threshold κ̂(r): the detachment trajectory stops resting before τ_D + 1 ({})", o.precision),
+        {0, 1, "r"}, {1, top + 0.1, "κ̂"});
     f.line(rs, ks, {0.1, 0.25, 0.8}, 2.0, "κ̂(r)");
     f.points(rs, ks, {0.1, 0.25, 0.8}, 2.5);
     f.points({0.8}, {1.225}, {0.8, 0.1, 0.1}, 5.0, "paper: 1.225 at r = 0.8");
@@ -130,15 +128,14 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
   if (file) file->commit();
 }
 
-
 void run_proven(const threshold_options& o, std::ostream& out) {
   const std::vector<decimal_parameter> grid =
       parse_decimal_values("--r", o.r, true, valid_r_enclosure, parameters<double>::r_rule);
   if (!o.plot.empty() && grid.size() < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
   const int digits = o.digits > 0 ? o.digits : 30;
   if (digits + 20 > o.max_digits) {
-    throw error(fmt::format("--digits {}: needs at least {} working digits, more than --max-digits {}", digits, digits + 20,
-                            o.max_digits));
+    throw error(fmt::format("--digits {}: needs at least {} working digits, more than --max-digits {}", digits,
+                            digits + 20, o.max_digits));
   }
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);

@@ -1,16 +1,16 @@
 #pragma once
 // chatter threshold: kappa_hat(r), where the chattering of the detachment trajectory stops
 // coming to rest within its period; one r or the curve over a grid.
-#include <CLI/CLI.hpp>
-
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace chatter::cli {
 
 struct threshold_options {
   std::string r;  // one value or a grid A:B:N
   std::string precision = "quad";
-  int digits = 0;  // significant digits to bisect to (0: what the precision supports; 30 with auto)
+  int digits = 0;          // significant digits to bisect to (0: what the precision supports; 30 with auto)
   int max_digits = 20000;  // --precision auto: the ladder's last rung
   int threads = 0;
   std::string plot;

@@ -36,9 +36,12 @@ enum class zeno_policy { resolve, stall, underflow };
 
 constexpr std::string_view to_string(zeno_policy p) {
   switch (p) {
-    case zeno_policy::resolve: return "resolve";
-    case zeno_policy::stall: return "stall";
-    case zeno_policy::underflow: return "underflow";
+    case zeno_policy::resolve:
+      return "resolve";
+    case zeno_policy::stall:
+      return "stall";
+    case zeno_policy::underflow:
+      return "underflow";
   }
   return "?";
 }
@@ -129,8 +132,7 @@ Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
   const Real& r = p.r();
   const Real beta = two_pi<Real>() * p.kappa() * cos(theta) / (3 * c * c);
   const Real one(1);
-  return x.w / (c * (one - r)) -
-         beta * (x.w * x.w / c) * (2 * r / ((one - r) * (one - r * r)) + one / (one - r * r));
+  return x.w / (c * (one - r)) - beta * (x.w * x.w / c) * (2 * r / ((one - r) * (one - r * r)) + one / (one - r * r));
 }
 
 // Impacts until w r^n falls below the underflow level (what the tail stands for in

@@ -10,13 +10,13 @@
 // friends (real.hpp); the solvers compare point_estimate values, which are exact points.
 //
 // floor and ceil are decisions too (which integer): they throw where the ball straddles one.
-#include <arb.h>
-
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
+
+#include <arb.h>
 
 #include "chatter/error.hpp"
 #include "chatter/real.hpp"
@@ -42,12 +42,12 @@ struct runtime_precision<ball> {
 class ball {
  public:
   ball() { arb_init(x_); }
-  ball(int v) : ball() { arb_set_si(x_, v); }                  // NOLINT: implicit like a builtin
-  ball(long v) : ball() { arb_set_si(x_, v); }                 // NOLINT
+  ball(int v) : ball() { arb_set_si(x_, v); }                            // NOLINT: implicit like a builtin
+  ball(long v) : ball() { arb_set_si(x_, v); }                           // NOLINT
   ball(long long v) : ball() { arb_set_si(x_, static_cast<slong>(v)); }  // NOLINT
-  ball(unsigned v) : ball() { arb_set_ui(x_, v); }             // NOLINT
-  ball(unsigned long v) : ball() { arb_set_ui(x_, v); }        // NOLINT
-  ball(double v) : ball() { arb_set_d(x_, v); }                // NOLINT: exact (a double is a point)
+  ball(unsigned v) : ball() { arb_set_ui(x_, v); }                       // NOLINT
+  ball(unsigned long v) : ball() { arb_set_ui(x_, v); }                  // NOLINT
+  ball(double v) : ball() { arb_set_d(x_, v); }                          // NOLINT: exact (a double is a point)
   ball(const ball& o) : ball() { arb_set(x_, o.x_); }
   ball(ball&& o) noexcept : ball() { arb_swap(x_, o.x_); }
   ball& operator=(const ball& o) {
@@ -137,9 +137,9 @@ ball sin_minus_identity_ratio(const ball& y, const ball& sin_y);
 ball lower_bound(const ball& x);  // exact points
 ball upper_bound(const ball& x);
 ball radius(const ball& x);
-ball hull(const ball& a, const ball& b);  // a ball containing both
+ball hull(const ball& a, const ball& b);       // a ball containing both
 ball widen(const ball& x, const ball& error);  // x +- |error|
-ball nonnegative_part(const ball& x);  // the enclosure of x intersected with [0, inf)
+ball nonnegative_part(const ball& x);          // the enclosure of x intersected with [0, inf)
 bool contains(const ball& outer, const ball& inner);
 bool contains_zero(const ball& x);
 // Bits of the midpoint that the radius leaves correct (relative accuracy; large for exact balls).

@@ -25,14 +25,14 @@ namespace chatter {
 
 // What happened in one step of the map.
 enum class event {
-  flight,    // a flight ending in an impact with w > 0 (forward) or from one (backward)
-  grazing,   // the flight ends tangentially: the new state has w = 0
-  stick,     // forward from w = 0 in S or A: rest until the next detachment, then fly
-  rest,      // no flight at all: the state is returned unchanged (forward: kappa <= 1,
-             // the ball never lifts off; backward: w = 0 in S or D, no unique past)
-  escape,    // the real type cannot resolve the phase of this state or of its flight
-             // (|tau| or the flight time beyond 2^(bits - 10) periods, as backward orbits
-             // reach by gaining 1/r in velocity per impact): the state is returned unchanged
+  flight,   // a flight ending in an impact with w > 0 (forward) or from one (backward)
+  grazing,  // the flight ends tangentially: the new state has w = 0
+  stick,    // forward from w = 0 in S or A: rest until the next detachment, then fly
+  rest,     // no flight at all: the state is returned unchanged (forward: kappa <= 1,
+            // the ball never lifts off; backward: w = 0 in S or D, no unique past)
+  escape,   // the real type cannot resolve the phase of this state or of its flight
+            // (|tau| or the flight time beyond 2^(bits - 10) periods, as backward orbits
+            // reach by gaining 1/r in velocity per impact): the state is returned unchanged
   // Accumulation points (accumulation.hpp): the new state is (tau_inf, 0), reached after
   // infinitely many impacts in the time flight_time (tail_impacts of them are below the
   // type's underflow level).
@@ -46,14 +46,22 @@ enum class event {
 
 constexpr std::string_view to_string(event e) {
   switch (e) {
-    case event::flight: return "flight";
-    case event::grazing: return "grazing";
-    case event::stick: return "stick";
-    case event::rest: return "rest";
-    case event::escape: return "escape";
-    case event::accumulation: return "accumulation";
-    case event::stuck: return "stuck";
-    case event::undecided: return "undecided";
+    case event::flight:
+      return "flight";
+    case event::grazing:
+      return "grazing";
+    case event::stick:
+      return "stick";
+    case event::rest:
+      return "rest";
+    case event::escape:
+      return "escape";
+    case event::accumulation:
+      return "accumulation";
+    case event::stuck:
+      return "stuck";
+    case event::undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -62,9 +70,9 @@ template <real_number Real>
 struct step_result {
   impact_state<Real> state;  // the next (forward) or previous (backward) impact state
   event what;
-  Real flight_time;          // duration of the flight; 0 for rest. After a stick the
-                             // lift-off phase is state.tau - flight_time.
-  int evaluations;           // flight evaluations spent (one sincos each)
+  Real flight_time;               // duration of the flight; 0 for rest. After a stick the
+                                  // lift-off phase is state.tau - flight_time.
+  int evaluations;                // flight evaluations spent (one sincos each)
   std::int64_t tail_impacts = 0;  // accumulation events: impacts of the summed tail before
                                   // w would fall below the type's underflow level
   const char* reason = nullptr;   // undecided events: the decision that was not settled

@@ -3,8 +3,8 @@
 // observer. Analyses and I/O consume the dynamics only through this interface.
 #include <cmath>
 #include <concepts>
-#include <type_traits>
 #include <cstdint>
+#include <type_traits>
 
 #include "chatter/impact_map.hpp"
 #include "chatter/model/state.hpp"
@@ -31,9 +31,9 @@ struct backward_map {
 
 template <real_number Real>
 struct orbit_end {
-  impact_state<Real> state;  // the last state reached
-  std::int64_t steps;        // steps taken (fewer than asked if the orbit came to rest)
-  event last;                // event of the last step (rest, escape or undecided if it ended early)
+  impact_state<Real> state;      // the last state reached
+  std::int64_t steps;            // steps taken (fewer than asked if the orbit came to rest)
+  event last;                    // event of the last step (rest, escape or undecided if it ended early)
   const char* reason = nullptr;  // undecided: the decision that was not settled
 };
 
@@ -90,14 +90,14 @@ orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::
 // the map, an escape has no resolvable image, an undecided step none proven), so the orbit ends there; a stuck
 // event (accumulation.hpp) ends it at the limit it reports.
 template <real_number Real, class Map, class Observer>
-  requires discrete_map<Map, Real>
-orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x, std::int64_t steps, Observer&& observer) {
+requires discrete_map<Map, Real> orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x,
+                                                         std::int64_t steps, Observer&& observer) {
   return detail::run_orbit<false, Real>(map, x, steps, observer);
 }
 
 template <real_number Real, class Map>
-  requires discrete_map<Map, Real>
-orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x, std::int64_t steps) {
+requires discrete_map<Map, Real> orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x,
+                                                         std::int64_t steps) {
   return iterate(map, x, steps, [](std::int64_t, const step_result<Real>&) {});
 }
 
@@ -108,9 +108,8 @@ orbit_end<Real> iterate(const Map& map, const impact_state<Real>& x, std::int64_
 // orbit from (tau_D + n, 0) is the same for every n, as in the exact dynamics. The
 // observer and the result see absolute phases, periods + reduced phase.
 template <real_number Real, class Map, class Observer>
-  requires discrete_map<Map, Real>
-orbit_end<Real> iterate_periodic(const Map& map, const impact_state<Real>& start, std::int64_t steps,
-                                 Observer&& observer) {
+requires discrete_map<Map, Real> orbit_end<Real> iterate_periodic(const Map& map, const impact_state<Real>& start,
+                                                                  std::int64_t steps, Observer&& observer) {
   return detail::run_orbit<true, Real>(map, start, steps, observer);
 }
 

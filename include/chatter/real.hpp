@@ -31,13 +31,12 @@ inline constexpr bool is_enclosure_v = is_enclosure<T>::value;
 
 template <class T>
 concept real_number = (std::numeric_limits<T>::is_specialized || runtime_precision<T>::value) &&
-                      !std::numeric_limits<T>::is_integer &&
-                      requires(T a, T b) {
-                        { a + b } -> std::convertible_to<T>;
-                        { a * b } -> std::convertible_to<T>;
-                        { a / b } -> std::convertible_to<T>;
-                        { a < b } -> std::convertible_to<bool>;
-                      };
+                      !std::numeric_limits<T>::is_integer && requires(T a, T b) {
+  { a + b } -> std::convertible_to<T>;
+  { a* b } -> std::convertible_to<T>;
+  { a / b } -> std::convertible_to<T>;
+  { a < b } -> std::convertible_to<bool>;
+};
 
 // Sets the thread's precision for a run-time-precision type (no-op for the others)
 // and restores the previous one at the end of the scope.
@@ -69,8 +68,7 @@ class precision_scope {
   struct bits {
     int value;
   };
-  explicit precision_scope(bits b)
-    requires in_bits
+  explicit precision_scope(bits b) requires in_bits
       : previous_(static_cast<unsigned>(runtime_precision<Real>::bits())) {
     runtime_precision<Real>::set_bits(b.value);
   }
@@ -119,8 +117,8 @@ int round_trip_digits() {
 
 template <real_number Real>
 bool is_finite(const Real& x) {
-  using std::isfinite;
   using boost::math::isfinite;
+  using std::isfinite;
   return isfinite(x);
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 // The concrete precisions the library is instantiated for, and their names as
 // the command line spells them.
-#include <boost/multiprecision/float128.hpp>
-#include <boost/multiprecision/mpfr.hpp>
-
 #include <string_view>
 #include <type_traits>
+
+#include <boost/multiprecision/float128.hpp>
+#include <boost/multiprecision/mpfr.hpp>
 
 #include "chatter/real.hpp"
 
@@ -16,16 +16,16 @@ using quad = boost::multiprecision::float128;
 
 // 50 decimal digits (about 166 bits). Expression templates are off so that
 // `auto` in generic code always holds a value, never an unevaluated expression.
-using mpfr50 = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<50>,
-                                             boost::multiprecision::et_off>;
+using mpfr50 =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<50>, boost::multiprecision::et_off>;
 
 // MPFR with its precision chosen at run time (for example `--precision quad,mpfr:200`):
 // statements about long chaotic transients can need hundreds of digits. Values take
 // the calling thread's default precision when made, so every thread that makes them
 // sets it first (precision_scope below); Boost 1.74 keeps one default for all
 // threads, later versions one per thread.
-using mpfr_dynamic = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>,
-                                                   boost::multiprecision::et_off>;
+using mpfr_dynamic =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
 
 template <>
 struct runtime_precision<mpfr_dynamic> {
@@ -63,14 +63,24 @@ To convert_real(const From& x) {
 template <class Real>
 constexpr std::string_view precision_name();
 template <>
-constexpr std::string_view precision_name<double>() { return "double"; }
+constexpr std::string_view precision_name<double>() {
+  return "double";
+}
 template <>
-constexpr std::string_view precision_name<long double>() { return "long-double"; }
+constexpr std::string_view precision_name<long double>() {
+  return "long-double";
+}
 template <>
-constexpr std::string_view precision_name<quad>() { return "quad"; }
+constexpr std::string_view precision_name<quad>() {
+  return "quad";
+}
 template <>
-constexpr std::string_view precision_name<mpfr50>() { return "mpfr50"; }
+constexpr std::string_view precision_name<mpfr50>() {
+  return "mpfr50";
+}
 template <>
-constexpr std::string_view precision_name<mpfr_dynamic>() { return "mpfr"; }  // digits: runtime_precision
+constexpr std::string_view precision_name<mpfr_dynamic>() {
+  return "mpfr";
+}  // digits: runtime_precision
 
 }  // namespace chatter

@@ -1,12 +1,12 @@
 #include "chatter/plot/figure.hpp"
 
-#include <cairo-svg.h>
-#include <cairo.h>
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
+
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <fmt/format.h>
 
 #include "chatter/error.hpp"
 

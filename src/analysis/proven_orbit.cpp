@@ -20,13 +20,13 @@ proven_orbit run_at(const proven_orbit_request& q, int digits) {
     const zeno_map<ball> forward(map, q.policy);
     auto step = [&](const impact_state<ball>& x) { return q.inverse ? map.backward(x) : forward(x); };
     bool accurate = true;
-    out.end = iterate_periodic<ball>(step, {q.tau.enclose(), q.w.enclose()}, q.impacts,
-                                     [&](std::int64_t, const step_result<ball>& s) {
-                                       out.steps.push_back(s);
-                                       accurate = kept_bits(s.state.tau) >= needed && kept_bits(s.state.w) >= needed &&
-                                                  kept_bits(s.flight_time) >= needed;
-                                       return accurate;
-                                     });
+    out.end = iterate_periodic<ball>(
+        step, {q.tau.enclose(), q.w.enclose()}, q.impacts, [&](std::int64_t, const step_result<ball>& s) {
+          out.steps.push_back(s);
+          accurate =
+              kept_bits(s.state.tau) >= needed && kept_bits(s.state.w) >= needed && kept_bits(s.flight_time) >= needed;
+          return accurate;
+        });
     if (out.end.last == event::undecided) {
       out.reason = std::string(out.end.reason ? out.end.reason : "undecided") + " (impact " +
                    std::to_string(out.end.steps + 1) + ")";
@@ -46,8 +46,8 @@ proven_orbit run_at(const proven_orbit_request& q, int digits) {
 
 proven_orbit compute_proven_orbit(const proven_orbit_request& q) {
   // A chaotic orbit loses up to about one digit per impact on balls.
-  int digits = std::clamp(static_cast<int>(std::min<std::int64_t>(q.impacts, 100000)) + q.correct_digits + 10, 20,
-                          q.max_digits);
+  int digits =
+      std::clamp(static_cast<int>(std::min<std::int64_t>(q.impacts, 100000)) + q.correct_digits + 10, 20, q.max_digits);
   for (;;) {
     proven_orbit out = run_at(q, digits);
     if (out.proven || digits >= q.max_digits) return out;

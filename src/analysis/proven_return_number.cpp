@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "chatter/real_types.hpp"
 
 namespace chatter {
@@ -43,7 +42,8 @@ proven_return proven_return_number_at(const decimal_parameter& kappa, const deci
     out.status = d.status;
     out.impacts = d.impacts;
     if (d.status == return_status::undecided) {
-      out.reason = std::string(d.reason ? d.reason : "the orbit stopped") + " (impact " + std::to_string(d.impacts + 1) + ")";
+      out.reason =
+          std::string(d.reason ? d.reason : "the orbit stopped") + " (impact " + std::to_string(d.impacts + 1) + ")";
       return out;
     }
     out.proven = true;

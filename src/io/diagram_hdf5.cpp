@@ -22,7 +22,8 @@ void check(herr_t status, const std::string& what) {
 }
 
 template <class T>
-void write_dataset(hid_t file, const char* name, hid_t type, const std::vector<hsize_t>& dims, const std::vector<T>& v) {
+void write_dataset(hid_t file, const char* name, hid_t type, const std::vector<hsize_t>& dims,
+                   const std::vector<T>& v) {
   handle space{H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose};
   handle set{H5Dcreate2(file, name, type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
   if (set.id < 0) throw error(std::string("HDF5: creating ") + name + " failed");

@@ -1,14 +1,14 @@
 #include "chatter/io/real_text.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
+#include <ios>
 #include <limits>
 #include <type_traits>
-#include <ios>
+
+#include <fmt/format.h>
 
 #include "chatter/error.hpp"
 #include "chatter/real_types.hpp"

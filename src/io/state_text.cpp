@@ -70,7 +70,8 @@ std::vector<impact_state<Real>> parse_states(const std::vector<std::string>& lin
     };
     const Real tau = value("tau", line.substr(0, comma));
     const Real w = value("w", line.substr(comma + 1));
-    if (w < Real(0) || is_negative_decimal(trim(line.substr(comma + 1)))) throw error(where + ": w '" + std::string(trim(line.substr(comma + 1))) + "': w must be >= 0");
+    if (w < Real(0) || is_negative_decimal(trim(line.substr(comma + 1))))
+      throw error(where + ": w '" + std::string(trim(line.substr(comma + 1))) + "': w must be >= 0");
     states.push_back({tau, w});
   }
   return states;

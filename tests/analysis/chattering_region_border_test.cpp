@@ -1,8 +1,8 @@
 #include "chatter/analysis/chattering_region_border.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"

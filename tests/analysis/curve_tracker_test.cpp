@@ -1,12 +1,12 @@
 #include "chatter/analysis/curve_tracker.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "chatter/analysis/curve_crossings.hpp"
 
@@ -21,7 +21,9 @@ double gap(const curve_point<double>& a, const curve_point<double>& b) {
 
 TEST(CurveTracker, ACircleIsOneBranchWithinTheStepAndAngle) {
   const double two_pi = 2 * std::acos(-1.0);
-  auto circle = [&](double s) -> point { return impact_state<double>{0.5 + 0.3 * std::cos(two_pi * s), 0.5 + 0.3 * std::sin(two_pi * s)}; };
+  auto circle = [&](double s) -> point {
+    return impact_state<double>{0.5 + 0.3 * std::cos(two_pi * s), 0.5 + 0.3 * std::sin(two_pi * s)};
+  };
   tracking_settings t;
   t.initial_points = 4;
   const tracked_curve<double> c = track_curve<double>(circle, 0.0, 1.0, {}, t);
@@ -132,7 +134,7 @@ TEST(CurveCrossings, CrossingsAreFoundOnceIncludingAcrossThePeriodBoundary) {
   EXPECT_NEAR(x[0].phase, 0.5, 1e-12);
   EXPECT_NEAR(x[0].w, 0.5, 1e-12);
   EXPECT_NEAR(x[0].s_a, 0.5, 1e-12);
-  auto wrap_a = [](double s) -> point { return impact_state<double>{s, 0.25 + (s - 1)}; };   // through (1, 0.25)
+  auto wrap_a = [](double s) -> point { return impact_state<double>{s, 0.25 + (s - 1)}; };  // through (1, 0.25)
   auto wrap_b = [](double s) -> point { return impact_state<double>{s, 0.25 - (s - 1)}; };
   const auto c = track_curve<double>(wrap_a, 0.8, 1.2), d = track_curve<double>(wrap_b, 0.8, 1.2);
   const auto y = curve_crossings(c, d);

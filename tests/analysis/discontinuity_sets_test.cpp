@@ -1,8 +1,8 @@
 #include "chatter/analysis/discontinuity_sets.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "chatter/analysis/curve_crossings.hpp"
 #include "chatter/iterate.hpp"

@@ -1,8 +1,8 @@
 #include "chatter/analysis/invariant_manifold.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "chatter/iterate.hpp"
 
@@ -73,7 +73,8 @@ TEST(InvariantManifold, Fig9AboveKappaHatItIsPiecewiseClosed) {
   bool closed = false;
   for (std::size_t i = 1; i < c.branches.size(); ++i) {
     const auto& b = c.branches[i];
-    if (b.size() > 100 && std::hypot(b.front().x.tau - b.back().x.tau, b.front().x.w - b.back().x.w) < 1e-3) closed = true;
+    if (b.size() > 100 && std::hypot(b.front().x.tau - b.back().x.tau, b.front().x.w - b.back().x.w) < 1e-3)
+      closed = true;
   }
   EXPECT_TRUE(closed);
 }
@@ -195,7 +196,8 @@ TEST(InvariantManifold, TheLocalManifoldIsThirdOrder) {
       const double d = map.phases().tau_d - b.tau;
       const double lambda = parabola_lambda(map, b) / local.lambda_inf();
       // measured up to 1.06e-8 (kappa = 2.0): O(d0^3) with a constant of about 10
-      EXPECT_NEAR(lambda, 1 + d * (local.local_slope_mu() + local.local_curvature_nu() * d), 2e-8) << kappa << " d " << d;
+      EXPECT_NEAR(lambda, 1 + d * (local.local_slope_mu() + local.local_curvature_nu() * d), 2e-8)
+          << kappa << " d " << d;
       EXPECT_GT(std::abs(lambda - 1 - d * local.local_slope_mu()), 1e-8) << "mu alone would do";
     }
   }
@@ -235,7 +237,8 @@ TEST(InvariantManifold, ItsOrbitsRunIntoTheDetachmentPoint) {
   const auto& start = *std::find_if(border.begin(), border.end(), [](const auto& p) { return p.s >= 20; });
   impact_state<double> x = start.x;
   const int k = static_cast<int>(std::floor(start.s)) + 10;
-  const orbit_end<double> end = iterate_periodic(forward_map<double>{map}, x, k, [](std::int64_t, const step_result<double>&) {});
+  const orbit_end<double> end =
+      iterate_periodic(forward_map<double>{map}, x, k, [](std::int64_t, const step_result<double>&) {});
   ASSERT_EQ(end.steps, k);
   const double phase = end.state.tau - std::floor(end.state.tau);
   const double d = map.phases().tau_d - phase;

@@ -1,8 +1,9 @@
 // The proven orbit: the ladder climbs until every step is decided with 17 correct digits, and
 // its enclosures contain a 150-digit MPFR orbit of the same decimals (to that orbit's own accuracy).
+#include "chatter/analysis/proven_orbit.hpp"
+
 #include <gtest/gtest.h>
 
-#include "chatter/analysis/proven_orbit.hpp"
 #include "chatter/chatter.hpp"
 
 namespace chatter {

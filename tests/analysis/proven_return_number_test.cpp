@@ -1,9 +1,9 @@
 // The proven return number: the values the two-precision check finds converged (return_number.hpp)
 // are proven on balls, a precision too low for the transient is undecided (never a wrong proven
 // value), and the ladder climbs to a deciding precision.
-#include <gtest/gtest.h>
-
 #include "chatter/analysis/proven_return_number.hpp"
+
+#include <gtest/gtest.h>
 
 namespace chatter {
 namespace {

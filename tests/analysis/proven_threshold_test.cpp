@@ -1,8 +1,8 @@
 // kappa_hat enclosed on balls: both ends of the bracket are proven, its width is what was asked,
 // and it contains the 60-digit MPFR bisection's value.
-#include <gtest/gtest.h>
-
 #include "chatter/analysis/proven_threshold.hpp"
+
+#include <gtest/gtest.h>
 
 namespace chatter {
 namespace {

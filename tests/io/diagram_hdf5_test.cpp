@@ -1,8 +1,8 @@
 #include "chatter/io/diagram_hdf5.hpp"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "chatter/error.hpp"
 

@@ -1,8 +1,8 @@
 #include "chatter/io/state_text.hpp"
 
-#include <gtest/gtest.h>
-
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "chatter/error.hpp"
 #include "chatter/real_types.hpp"

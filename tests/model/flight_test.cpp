@@ -1,9 +1,9 @@
 #include "chatter/model/flight.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "chatter/real_types.hpp"
 
@@ -15,8 +15,8 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 // Reference: the paper's eq. (16) written directly in 1000-digit arithmetic.
 // The terms are of order 1 and xi(s) is as small as 1e-600 here, so the
 // cancellation needs ~620 digits; 1000 leave a wide margin.
-using mpfr1000 = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<1000>,
-                                               boost::multiprecision::et_off>;
+using mpfr1000 =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<1000>, boost::multiprecision::et_off>;
 template <class Real = mpfr50>
 Real direct_gap(double kappa, double tau, double v, double s) {
   const Real pi = boost::math::constants::pi<Real>();
@@ -115,9 +115,10 @@ TEST(SinMinusIdentity, SeriesAndDirectFormAgreeAtTheSwitch) {
   const mpfr50 y("0.49999");
   const double ref = static_cast<double>((sin(y) - y) / y);
   EXPECT_NEAR(sin_minus_identity_over_identity(0.49999, std::sin(0.49999)), ref, 4 * eps * std::abs(ref));
-  EXPECT_NEAR(sin_minus_identity_over_identity(0.5, std::sin(0.5)),
-              static_cast<double>((sin(mpfr50(0.5)) - 0.5) / 0.5), 8 * eps);
-  EXPECT_EQ(sin_minus_identity_over_identity(1e-200, 1e-200), 0.0);  // -y^2/6 underflows: right to the last bit  // -y^2/6 underflows: correct to the last bit
+  EXPECT_NEAR(sin_minus_identity_over_identity(0.5, std::sin(0.5)), static_cast<double>((sin(mpfr50(0.5)) - 0.5) / 0.5),
+              8 * eps);
+  EXPECT_EQ(sin_minus_identity_over_identity(1e-200, 1e-200),
+            0.0);  // -y^2/6 underflows: right to the last bit  // -y^2/6 underflows: correct to the last bit
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include "chatter/model/parameters.hpp"
 
-#include <gtest/gtest.h>
-
 #include <limits>
+
+#include <gtest/gtest.h>
 
 namespace chatter {
 namespace {

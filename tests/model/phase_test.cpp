@@ -1,8 +1,8 @@
 #include "chatter/model/phase.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "chatter/real_types.hpp"
 

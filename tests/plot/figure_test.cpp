@@ -1,13 +1,13 @@
 #include "chatter/plot/figure.hpp"
 
-#include <cairo.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <cairo.h>
+#include <gtest/gtest.h>
 
 #include "chatter/error.hpp"
 

@@ -1,9 +1,9 @@
 #include "chatter/roots/first_landing.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "chatter/impact_map.hpp"
 #include "chatter/real_types.hpp"

@@ -6,13 +6,13 @@
 // as "tau,w", or with --summary one line of counts and the step rate.
 //
 // siconos_ball KAPPA R H T_END [--summary]
-#include <siconos/kernel/SiconosKernel.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+
+#include <siconos/kernel/SiconosKernel.hpp>
 
 namespace {
 
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     stepping->nextStep();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (summary) std::printf("steps=%ld impacts=%ld seconds=%.3f steps_per_second=%.4g\n", steps, impacts, seconds,
-                           steps / seconds);
+  if (summary)
+    std::printf("steps=%ld impacts=%ld seconds=%.3f steps_per_second=%.4g\n", steps, impacts, seconds, steps / seconds);
   return 0;
 }

@@ -1,9 +1,10 @@
 // The grid parser A:B:N: its count rule holds at the boundary, whatever the number of digits.
+#include "chatter/sweep/grid.hpp"
+
 #include <gtest/gtest.h>
 
 #include "chatter/error.hpp"
 #include "chatter/real_types.hpp"
-#include "chatter/sweep/grid.hpp"
 
 namespace chatter {
 namespace {
@@ -14,8 +15,8 @@ TEST(ParseGrid, CountsUpToOneBillion) {
 }
 
 TEST(ParseGrid, RejectsCountsBeyondOneBillionAndMalformedOnes) {
-  for (const char* bad : {"1:2:1000000001", "1:2:9999999999", "1:2:99999999999999999999", "1:2:0", "1:2:",
-                          "1:2:+5", "1:2:0x10", "1:2: 5", "1:2:5 ", "1:2:1e3"}) {
+  for (const char* bad : {"1:2:1000000001", "1:2:9999999999", "1:2:99999999999999999999", "1:2:0", "1:2:", "1:2:+5",
+                          "1:2:0x10", "1:2: 5", "1:2:5 ", "1:2:1e3"}) {
     EXPECT_THROW(parse_grid<double>(bad), error) << bad;
   }
 }

@@ -1,9 +1,9 @@
 #include "chatter/time/moreau.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "chatter/time/motion.hpp"
 
@@ -85,8 +85,8 @@ TEST(Moreau, PenetrationIsOfOrderH) {
     lowest = std::min(lowest, s.gap);
     fastest = std::max(fastest, std::abs(s.velocity));
   });
-  EXPECT_LT(lowest, 0.0);                   // the scheme does penetrate ...
-  EXPECT_GT(lowest, -fastest * h);          // ... by less than one step at the largest speed
+  EXPECT_LT(lowest, 0.0);           // the scheme does penetrate ...
+  EXPECT_GT(lowest, -fastest * h);  // ... by less than one step at the largest speed
 }
 
 TEST(Moreau, AnImpactStepRemovesExactlyTheNewtonShareOfKineticEnergy) {

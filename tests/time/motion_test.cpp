@@ -1,8 +1,8 @@
 #include "chatter/time/motion.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "chatter/iterate.hpp"
 

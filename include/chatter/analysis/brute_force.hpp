@@ -65,8 +65,7 @@ void brute_force_trajectory(const brute_force_settings<Real>& s, std::int64_t k,
   const zeno_map<Real> z{impact_map<Real>{parameters<Real>(s.kappa[k], s.r)}, s.zeno};
   std::int64_t written = 0;
   const orbit_end<Real> end = iterate_periodic<Real>(
-      z, brute_force_initial_condition(s, ic), s.transient + s.record,
-      [&](std::int64_t n, const step_result<Real>& r) {
+      z, brute_force_initial_condition(s, ic), s.transient + s.record, [&](std::int64_t n, const step_result<Real>& r) {
         if (n > s.transient) {
           out[written++] = {r.flight_time, Real(r.state.tau - floor(r.state.tau)), r.state.w, r.what};
         }
@@ -87,7 +86,8 @@ brute_force_diagram<Real> brute_force(const brute_force_settings<Real>& s, unsig
       s.kappa.n, threads,
       [&](std::int64_t k) {
         for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-          brute_force_trajectory(s, k, ic, &d.points[static_cast<std::size_t>((k * s.initial_conditions + ic) * s.record)]);
+          brute_force_trajectory(s, k, ic,
+                                 &d.points[static_cast<std::size_t>((k * s.initial_conditions + ic) * s.record)]);
         }
       },
       [&](std::int64_t done) { progress(done, s.kappa.n); });

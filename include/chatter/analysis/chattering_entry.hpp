@@ -10,16 +10,16 @@
 // instant before tau_inf. "Not within max_index" is exact as well: once the first state of the
 // current block of states (those sharing a next detachment instant) has index > max_index,
 // none before it was in the ICR.
-#include <functional>
 #include <cmath>
 #include <cstdint>
-#include <vector>
+#include <functional>
 #include <string_view>
+#include <vector>
 
 #include "chatter/accumulation.hpp"
+#include "chatter/iterate.hpp"
 #include "chatter/model/phase.hpp"
 #include "chatter/roots/tolerance.hpp"
-#include "chatter/iterate.hpp"
 #include "chatter/sweep/parallel.hpp"
 
 namespace chatter {
@@ -62,9 +62,12 @@ enum class entry_status {
 
 constexpr std::string_view to_string(entry_status s) {
   switch (s) {
-    case entry_status::entered: return "entered";
-    case entry_status::not_within: return "not-within";
-    case entry_status::undecided: return "undecided";
+    case entry_status::entered:
+      return "entered";
+    case entry_status::not_within:
+      return "not-within";
+    case entry_status::undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -72,9 +75,9 @@ constexpr std::string_view to_string(entry_status s) {
 template <real_number Real>
 struct chattering_entry_result {
   entry_status status = entry_status::undecided;
-  std::int64_t index = -1;   // entered: impacts from x before the first state in the ICR
-  Real tau_inf{};            // the first accumulation point, if reached (undecided: its tail ran past tau_D)
-  std::int64_t impacts = 0;  // explicit impacts computed
+  std::int64_t index = -1;          // entered: impacts from x before the first state in the ICR
+  Real tau_inf{};                   // the first accumulation point, if reached (undecided: its tail ran past tau_D)
+  std::int64_t impacts = 0;         // explicit impacts computed
   impact_state<Real> last_state{};  // the last state reached (x itself before any impact)
   event last = event::flight;       // the event of the last step taken
   const char* reason = nullptr;     // an undecided step (enclosures): the decision not settled
@@ -99,28 +102,28 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
   const zeno_map<Real> z{map, zeno_policy::resolve};
   const orbit_end<Real> end = iterate_periodic<Real>(
       z, x, max_index + 1 + entry_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
-    out.last = s.what;
-    if (s.what == event::accumulation || s.what == event::stick) {
-      // A stick is a rest from a state with w = 0 (a grazing landing, or x itself).
-      out.tau_inf = s.what == event::stick ? out.last_state.tau : s.state.tau;
-      if (out.tau_inf > g.tau_d + Real(block)) return false;  // a tail past tau_D: undecided
-      out.index = first_of_block;
-      out.status = first_of_block <= max_index ? entry_status::entered : entry_status::not_within;
-      return false;
-    }
-    out.impacts = n;
-    out.last_state = s.state;
-    const std::int64_t k = next_detachment_index(g, s.state.tau);
-    if (k != block) {
-      block = k;
-      first_of_block = n;
-    }
-    if (first_of_block > max_index) {
-      out.status = entry_status::not_within;
-      return false;
-    }
-    return static_cast<bool>(on_impact(n, s.state));
-  });
+        out.last = s.what;
+        if (s.what == event::accumulation || s.what == event::stick) {
+          // A stick is a rest from a state with w = 0 (a grazing landing, or x itself).
+          out.tau_inf = s.what == event::stick ? out.last_state.tau : s.state.tau;
+          if (out.tau_inf > g.tau_d + Real(block)) return false;  // a tail past tau_D: undecided
+          out.index = first_of_block;
+          out.status = first_of_block <= max_index ? entry_status::entered : entry_status::not_within;
+          return false;
+        }
+        out.impacts = n;
+        out.last_state = s.state;
+        const std::int64_t k = next_detachment_index(g, s.state.tau);
+        if (k != block) {
+          block = k;
+          first_of_block = n;
+        }
+        if (first_of_block > max_index) {
+          out.status = entry_status::not_within;
+          return false;
+        }
+        return static_cast<bool>(on_impact(n, s.state));
+      });
   if (end.last == event::escape || end.last == event::undecided) out.last = end.last;
   out.reason = end.reason;
   return out;

@@ -32,10 +32,10 @@ enum class region_verdict {
 template <real_number Real>
 struct chattering_region_test {
   region_verdict verdict;
-  Real tau_inf;         // inside: where the ball comes to rest; otherwise the last phase reached
-  Real detachment;      // the detachment instant the orbit had to come to rest by
+  Real tau_inf;          // inside: where the ball comes to rest; otherwise the last phase reached
+  Real detachment;       // the detachment instant the orbit had to come to rest by
   std::int64_t impacts;  // explicit impacts computed (the summed chattering tail not counted)
-  event last;           // the event of the step that decided
+  event last;            // the event of the step that decided
 
   bool in_region() const { return verdict == region_verdict::inside; }
 };
@@ -59,10 +59,9 @@ chattering_region_test<Real> chatters_before_detachment(const impact_map<Real>& 
   if (budget < 1) throw error("chattering region: the impact budget must be >= 1");
   const Real detachment = next_detachment(map.phases(), x.tau);
   const Real resolution = detachment_resolution(detachment);
-  const chattering_entry_result<Real> e =
-      chattering_entry(map, x, 0, [&](std::int64_t n, const impact_state<Real>& y) {
-        return n < budget && !(detachment - y.tau < resolution);
-      });
+  const chattering_entry_result<Real> e = chattering_entry(map, x, 0, [&](std::int64_t n, const impact_state<Real>& y) {
+    return n < budget && !(detachment - y.tau < resolution);
+  });
   const bool rested = e.last == event::accumulation || e.last == event::stick;
   chattering_region_test<Real> t{region_verdict::undecided, rested ? e.tau_inf : e.last_state.tau, detachment,
                                  e.impacts, e.last};

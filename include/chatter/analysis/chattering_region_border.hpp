@@ -91,9 +91,8 @@ int chattering_region_levels(const impact_map<Real>& map, const Real& seed_dista
 // chattering_region_levels; for kappa < kappa_hat the manifold is an open curve that never
 // comes back down).
 template <real_number Real>
-std::optional<chattering_region_border<Real>> find_chattering_region(const impact_map<Real>& map,
-                                                                      int max_levels = 0,
-                                                                      const tracking_settings& tracking = {}) {
+std::optional<chattering_region_border<Real>> find_chattering_region(const impact_map<Real>& map, int max_levels = 0,
+                                                                     const tracking_settings& tracking = {}) {
   manifold_settings<Real> s;
   s.levels = max_levels > 0 ? max_levels : chattering_region_levels(map, s.seed_distance);
   s.view.w_max = 4;  // the arc stays far below (w < 0.3 at kappa = 1.4); beyond, the branch counts as gone

@@ -15,11 +15,11 @@
 namespace chatter {
 
 struct curve_crossing {
-  double phase;         // tau mod 1 of the crossing
+  double phase;  // tau mod 1 of the crossing
   double w;
   std::size_t branch_a;  // branches of the two curves the crossing lies on
   std::size_t branch_b;
-  double s_a;           // seed parameters there (interpolated along the segment)
+  double s_a;  // seed parameters there (interpolated along the segment)
   double s_b;
 };
 
@@ -42,8 +42,13 @@ std::vector<plane_segment> plane_segments(const tracked_curve<Real>& c) {
       const double t0 = static_cast<double>(branch[i - 1].x.tau);
       const double x0 = t0 - std::floor(t0);
       const double x1 = x0 + (static_cast<double>(branch[i].x.tau) - t0);
-      plane_segment seg{x0, static_cast<double>(branch[i - 1].x.w), x1, static_cast<double>(branch[i].x.w),
-                        static_cast<double>(branch[i - 1].s), static_cast<double>(branch[i].s), b};
+      plane_segment seg{x0,
+                        static_cast<double>(branch[i - 1].x.w),
+                        x1,
+                        static_cast<double>(branch[i].x.w),
+                        static_cast<double>(branch[i - 1].s),
+                        static_cast<double>(branch[i].s),
+                        b};
       out.push_back(seg);
       if (x1 < 0 || x1 >= 1) {
         const double shift = x1 < 0 ? 1 : -1;

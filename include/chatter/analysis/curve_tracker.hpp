@@ -38,10 +38,10 @@ struct curve_view {
 };
 
 struct tracking_settings {
-  double max_step = 2e-3;   // longest segment, in view units
-  double max_angle = 0.3;   // largest turn between consecutive segments, radians
-  double min_step = 2e-5;   // segments shorter than this are not refined for their angle
-  int initial_points = 64;  // uniform samples of [s0, s1] before refinement
+  double max_step = 2e-3;               // longest segment, in view units
+  double max_angle = 0.3;               // largest turn between consecutive segments, radians
+  double min_step = 2e-5;               // segments shorter than this are not refined for their angle
+  int initial_points = 64;              // uniform samples of [s0, s1] before refinement
   std::int64_t max_points = 4'000'000;  // a budget: beyond it refinement stops (truncated)
   // The other budget: an image that is noise at the scale of max_step (too little precision
   // for the seed, say) is refined without emitting points; beyond this many calls it stops too.
@@ -53,8 +53,8 @@ struct tracking_settings {
 
 template <real_number Real>
 struct curve_point {
-  Real s;                 // seed parameter
-  impact_state<Real> x;   // its image
+  Real s;                // seed parameter
+  impact_state<Real> x;  // its image
 };
 
 template <real_number Real>
@@ -92,9 +92,8 @@ class curve_tracker {
     sample a = evaluate(s0);
     start_with(a);
     for (int i = 1; i < settings_.initial_points; ++i) {
-      const Real s = i + 1 == settings_.initial_points
-                         ? s1
-                         : Real(s0 + (s1 - s0) * Real(i) / Real(settings_.initial_points - 1));
+      const Real s =
+          i + 1 == settings_.initial_points ? s1 : Real(s0 + (s1 - s0) * Real(i) / Real(settings_.initial_points - 1));
       sample b = evaluate(s);
       refine(a, b, 0);
       if (done_) break;

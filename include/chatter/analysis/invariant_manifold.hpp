@@ -37,8 +37,8 @@ namespace chatter {
 
 template <real_number Real>
 struct manifold_settings {
-  int levels = 40;           // backward iterates of the fundamental domain
-  int seed_levels = 40;      // forward iterates of it (the part near (tau_D, 0)): sigma >= -seed_levels
+  int levels = 40;                      // backward iterates of the fundamental domain
+  int seed_levels = 40;                 // forward iterates of it (the part near (tau_D, 0)): sigma >= -seed_levels
   Real seed_distance = Real(1) / 1000;  // d0: where the fundamental domain starts
   curve_view view;
   tracking_settings tracking;
@@ -56,12 +56,17 @@ template <real_number Real>
 class manifold_parameterisation {
  public:
   manifold_parameterisation(const impact_map<Real>& map, const Real& seed_distance, int inner_levels = 0)
-      : map_(map), lambda_(lambda_fixed_point(map.params().r())),
-        contraction_(Real(1) - lambda_theta(lambda_)), seed_distance_(seed_distance), inner_levels_(inner_levels) {
+      : map_(map),
+        lambda_(lambda_fixed_point(map.params().r())),
+        contraction_(Real(1) - lambda_theta(lambda_)),
+        seed_distance_(seed_distance),
+        inner_levels_(inner_levels) {
     using std::ldexp;
     if (!(seed_distance >= ldexp(Real(1), min_seed_distance_exponent<Real>()) &&
           seed_distance < map.phases().sticking_length)) {
-      throw error("invariant manifold: the seed distance must lie in [2^min_seed_distance_exponent, length of the sticking phase)");
+      throw error(
+          "invariant manifold: the seed distance must lie in [2^min_seed_distance_exponent, length of the sticking "
+          "phase)");
     }
     if (inner_levels < 0) throw error("invariant manifold: inner levels must be >= 0");
     fit_local_manifold();

@@ -114,8 +114,8 @@ std::vector<period_one_orbit<Real>> period_one_orbits(const impact_map<Real>& ma
     const impact_state<Real> x{theta / two_pi<Real>(), w};
     period_one_orbit<Real> o{n, lower, x, {}, {}, false, false};
     const step_result<Real> s = map.forward(x);
-    o.genuine = s.what == event::flight && abs(s.state.tau - (x.tau + Real(n))) < Real(1e-9) &&
-                abs(s.state.w - w) < Real(1e-9);
+    o.genuine =
+        s.what == event::flight && abs(s.state.tau - (x.tau + Real(n))) < Real(1e-9) && abs(s.state.w - w) < Real(1e-9);
     if (o.genuine) {
       o.jacobian = jacobian(map, x);
       o.multipliers = eigenvalues(o.jacobian);
@@ -132,12 +132,12 @@ namespace chatter {
 
 template <real_number Real>
 struct periodic_orbit {
-  impact_state<Real> x;     // one point of the orbit
-  int impacts;              // p: impacts per period
-  std::int64_t periods;     // m: excitation periods per period of the orbit
-  matrix2<Real> monodromy;  // Jacobian of P^p at x
+  impact_state<Real> x;                             // one point of the orbit
+  int impacts;                                      // p: impacts per period
+  std::int64_t periods;                             // m: excitation periods per period of the orbit
+  matrix2<Real> monodromy;                          // Jacobian of P^p at x
   std::array<std::complex<double>, 2> multipliers;  // Floquet multipliers
-  Real residual;            // |P^p(x) - x - (m, 0)|
+  Real residual;                                    // |P^p(x) - x - (m, 0)|
   int iterations;
 };
 
@@ -157,7 +157,8 @@ periodic_orbit<Real> find_periodic_orbit(const impact_map<Real>& map, impact_sta
       const step_result<Real> step = map.forward(y);
       if (step.what != event::flight) {
         throw error("periodic orbit: impact " + std::to_string(k + 1) + " of Newton's iterate " + std::to_string(it) +
-                    " ends in " + std::string(to_string(step.what)) + ", not in a flight; the method needs p flights (start nearer the orbit)");
+                    " ends in " + std::string(to_string(step.what)) +
+                    ", not in a flight; the method needs p flights (start nearer the orbit)");
       }
       product = multiply(jacobian(map, y, step), product);
       y = step.state;

@@ -32,7 +32,7 @@ struct decimal_parameter {
   std::int64_t index = 0;
   std::int64_t count = 1;
 
-  ball enclose() const;  // at this thread's ball precision
+  ball enclose() const;     // at this thread's ball precision
   double estimate() const;  // the nearest double, for the first rung and figures
 };
 
@@ -41,14 +41,14 @@ std::vector<decimal_parameter> decimal_grid(const std::string& first, const std:
 
 struct proven_return {
   return_status status = return_status::undecided;
-  bool proven = false;        // status decided with every decision on balls
-  std::int64_t R = -1;        // returned
-  ball tau_inf;               // returned: the first accumulation point, enclosed
-  std::int64_t period = 0;    // returned: excitation periods of the motion with repeated chattering
-  std::int64_t impacts = 0;   // explicit impacts of the deciding (or last) run
-  int digits = 0;             // working decimal digits of that run
-  int runs = 0;               // rungs of the ladder climbed
-  std::string reason;         // undecided: the decision that was not settled, and where
+  bool proven = false;       // status decided with every decision on balls
+  std::int64_t R = -1;       // returned
+  ball tau_inf;              // returned: the first accumulation point, enclosed
+  std::int64_t period = 0;   // returned: excitation periods of the motion with repeated chattering
+  std::int64_t impacts = 0;  // explicit impacts of the deciding (or last) run
+  int digits = 0;            // working decimal digits of that run
+  int runs = 0;              // rungs of the ladder climbed
+  std::string reason;        // undecided: the decision that was not settled, and where
 };
 
 // One run at `digits` decimal digits (on this thread).
@@ -82,7 +82,8 @@ std::vector<proven_return> proven_return_number_sweep(const std::vector<decimal_
   parallel_for(
       n, threads,
       [&](std::int64_t i) {
-        results[static_cast<std::size_t>(i)] = proven_return_number(kappa[static_cast<std::size_t>(i)], r, max_return, ladder);
+        results[static_cast<std::size_t>(i)] =
+            proven_return_number(kappa[static_cast<std::size_t>(i)], r, max_return, ladder);
       },
       [&](std::int64_t done) { progress(done, n); });
   return results;

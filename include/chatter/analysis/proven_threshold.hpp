@@ -12,10 +12,10 @@
 namespace chatter {
 
 struct proven_threshold {
-  ball below;         // proven below kappa_hat (an exact point)
-  ball above;         // proven above
+  ball below;           // proven below kappa_hat (an exact point)
+  ball above;           // proven above
   bool proven = false;  // the bracket reached the asked width with both ends decided on balls
-  int digits = 0;     // working decimal digits of the last run
+  int digits = 0;       // working decimal digits of the last run
   int evaluations = 0;
 };
 

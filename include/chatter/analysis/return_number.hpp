@@ -48,9 +48,12 @@ enum class return_status {
 
 constexpr std::string_view to_string(return_status s) {
   switch (s) {
-    case return_status::returned: return "returned";
-    case return_status::no_return: return "no-return";
-    case return_status::undecided: return "undecided";
+    case return_status::returned:
+      return "returned";
+    case return_status::no_return:
+      return "no-return";
+    case return_status::undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -58,10 +61,10 @@ constexpr std::string_view to_string(return_status s) {
 template <real_number Real>
 struct detachment_return {
   return_status status = return_status::undecided;
-  std::int64_t R = -1;       // returned: impacts before the first one in the ICR
-  Real tau_inf{};            // returned: the first accumulation point (the orbit starts at tau_D in [0, 1))
-  std::int64_t period = 0;   // returned: excitation periods of the periodic motion with repeated chattering
-  std::int64_t impacts = 0;  // explicit impacts computed
+  std::int64_t R = -1;           // returned: impacts before the first one in the ICR
+  Real tau_inf{};                // returned: the first accumulation point (the orbit starts at tau_D in [0, 1))
+  std::int64_t period = 0;       // returned: excitation periods of the periodic motion with repeated chattering
+  std::int64_t impacts = 0;      // explicit impacts computed
   const char* reason = nullptr;  // undecided on enclosures: the decision not settled
 };
 
@@ -84,10 +87,9 @@ detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std
   const impact_state<Real> first = lift_off.state;
   out.impacts = 1;
   if (!static_cast<bool>(on_impact(1, first))) return out;
-  const chattering_entry_result<Real> e =
-      chattering_entry(map, first, max_return, [&](std::int64_t n, const impact_state<Real>& x) {
-        return static_cast<bool>(on_impact(n + 1, x));
-      });
+  const chattering_entry_result<Real> e = chattering_entry(
+      map, first, max_return,
+      [&](std::int64_t n, const impact_state<Real>& x) { return static_cast<bool>(on_impact(n + 1, x)); });
   out.impacts += e.impacts;
   out.reason = e.reason;
   if (e.status == entry_status::entered) {
@@ -113,7 +115,7 @@ struct return_number_result {
   detachment_return<Low> low;
   detachment_return<Low> high;  // the high orbit's own outcome (in Low); undecided if it was stopped at the parting
   bool converged = false;
-  std::int64_t agreed = 0;      // impacts on which the two orbits agree within tol
+  std::int64_t agreed = 0;  // impacts on which the two orbits agree within tol
 };
 
 // The agreement tolerance of a Low orbit against a more precise one: sqrt(epsilon), half the
@@ -158,7 +160,8 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int
         report(j, most / 2);
         const auto i = static_cast<std::size_t>(j - 1);
         if (i < orbit.size()) {
-          parted = abs(x.tau - convert_real<High>(orbit[i].tau)) > tol || abs(x.w - convert_real<High>(orbit[i].w)) > tol;
+          parted =
+              abs(x.tau - convert_real<High>(orbit[i].tau)) > tol || abs(x.w - convert_real<High>(orbit[i].w)) > tol;
         } else {
           // Past the low orbit's last explicit impact: the rest of its chattering, which the
           // low precision summed as a tail, must stay before its accumulation point.

@@ -39,9 +39,12 @@ enum class threshold_side { below, above, undecided };
 
 constexpr std::string_view to_string(threshold_side s) {
   switch (s) {
-    case threshold_side::below: return "below";
-    case threshold_side::above: return "above";
-    case threshold_side::undecided: return "undecided";
+    case threshold_side::below:
+      return "below";
+    case threshold_side::above:
+      return "above";
+    case threshold_side::undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -64,9 +67,12 @@ threshold_side detachment_side(const Real& kappa, const Real& r) {
     if (!(lift_off.state.tau < map.phases().tau_d + Real(1))) return threshold_side::above;
     const chattering_region_test<Real> t = chatters_before_detachment(map, lift_off.state, threshold_impact_budget);
     switch (t.verdict) {
-      case region_verdict::inside: return t.tau_inf < t.detachment ? threshold_side::below : threshold_side::above;
-      case region_verdict::outside: return threshold_side::above;
-      case region_verdict::undecided: return threshold_side::undecided;
+      case region_verdict::inside:
+        return t.tau_inf < t.detachment ? threshold_side::below : threshold_side::above;
+      case region_verdict::outside:
+        return threshold_side::above;
+      case region_verdict::undecided:
+        return threshold_side::undecided;
     }
   } catch (const undecided&) {
   }
@@ -75,10 +81,10 @@ threshold_side detachment_side(const Real& kappa, const Real& r) {
 
 template <real_number Real>
 struct threshold_bracket {
-  Real below;        // detachment_side(below) == below
-  Real above;        // detachment_side(above) == above
-  int evaluations;   // predicate evaluations, the bracket search included
-  bool undecided;    // the bisection stopped at a kappa the precision cannot decide
+  Real below;       // detachment_side(below) == below
+  Real above;       // detachment_side(above) == above
+  int evaluations;  // predicate evaluations, the bracket search included
+  bool undecided;   // the bisection stopped at a kappa the precision cannot decide
 
   Real estimate() const { return (below + above) / 2; }
 };
@@ -101,8 +107,8 @@ threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> 
   using std::ldexp;
   const Real width = ldexp(Real(1), -bits);
   b.undecided = false;
-  const double halvings = std::max(
-      1.0, std::log2(static_cast<double>(point_estimate(Real((b.above - b.below) / b.above)))) + bits);
+  const double halvings =
+      std::max(1.0, std::log2(static_cast<double>(point_estimate(Real((b.above - b.below) / b.above)))) + bits);
   double done = 0;
   // The kappa tried are points (midpoints on balls), so the bracket's ends are exact.
   while (point_estimate(Real(b.above - b.below)) > point_estimate(Real(width * b.above))) {
@@ -157,7 +163,8 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
     do {
       hi = lo;
       lo = point_estimate(Real(1 + (lo - 1) / 2));
-      if (lo < closest_to_one) throw error("threshold: the detachment trajectory rests at no kappa above 1 that the scan tries");
+      if (lo < closest_to_one)
+        throw error("threshold: the detachment trajectory rests at no kappa above 1 that the scan tries");
     } while (side(lo) == threshold_side::above);
     return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits, progress);
   }

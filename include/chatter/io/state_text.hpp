@@ -14,8 +14,8 @@
 namespace chatter {
 
 struct text_limits {
-  std::size_t max_line_length = 1000;      // characters of one line, '\r' included
-  std::size_t max_lines = 10000000;         // lines, blank ones included
+  std::size_t max_line_length = 1000;  // characters of one line, '\r' included
+  std::size_t max_lines = 10000000;    // lines, blank ones included
 };
 
 // The stream split into lines ('\r' at a line's end removed). Throws chatter::error naming the

@@ -35,9 +35,10 @@ struct departure {
 template <real_number Real>
 departure<Real> depart(const phase_geometry<Real>& g, const Real& phi, phase_set set, direction d) {
   const bool back = d == direction::backward;
-  departure<Real> out{Real(0), Real(0),
-                      {!g.lifts_off, true, Real(0), g.sticking_length, g.lift_off_length, g.sin_boundary,
-                       g.cos_detachment}};
+  departure<Real> out{
+      Real(0),
+      Real(0),
+      {!g.lifts_off, true, Real(0), g.sticking_length, g.lift_off_length, g.sin_boundary, g.cos_detachment}};
   convexity_schedule<Real>& pieces = out.pieces;
   switch (set) {
     case phase_set::detachment:  // forward: enters L; backward: enters S

@@ -53,9 +53,9 @@ struct flight_constants {
 template <real_number Real>
 struct flight_point {
   Real s;
-  Real gap_rate;      // (xi(s) - xi(0)) / s
-  Real gap;           // xi(s)
-  Real velocity;      // xi'(s)
+  Real gap_rate;        // (xi(s) - xi(0)) / s
+  Real gap;             // xi(s)
+  Real velocity;        // xi'(s)
   Real acceleration{};  // xi''(s) = -2 c(tau + s)
   Real jerk{};          // xi'''(s) = -4 pi kappa cos 2 pi (tau + s)
   // Enclosures only: xi'(s) - xi(s) / s, formed without the initial velocity v (which cancels), so
@@ -182,8 +182,8 @@ class flight {
     Real sin_y;
     Real cos_y;
     sin_cos(k_->two_pi * d, sin_y, cos_y);
-    const Real kappa_sin = -(p.acceleration / 2 + 1);        // kappa sin 2 pi (tau + s)
-    const Real kappa_cos = -p.jerk / (2 * k_->two_pi);       // kappa cos 2 pi (tau + s)
+    const Real kappa_sin = -(p.acceleration / 2 + 1);   // kappa sin 2 pi (tau + s)
+    const Real kappa_cos = -p.jerk / (2 * k_->two_pi);  // kappa cos 2 pi (tau + s)
     return p.velocity - 2 * d + (kappa_cos * (cos_y - 1) - kappa_sin * sin_y) / k_->pi;
   }
 

@@ -36,8 +36,8 @@ struct phase_geometry {
     using std::sqrt;
     if (lifts_off) {
       const Real half_offset = asin(Real(1) / kappa) / two_pi<Real>();  // in (0, 1/4)
-      tau_d = Real(1) / 2 + half_offset;                                  // in (1/2, 3/4)
-      tau_a = Real(1) - half_offset;                                      // in (3/4, 1)
+      tau_d = Real(1) / 2 + half_offset;                                // in (1/2, 3/4)
+      tau_a = Real(1) - half_offset;                                    // in (3/4, 1)
       lift_off_length = tau_a - tau_d;
       sticking_length = Real(1) - lift_off_length;
       sin_boundary = -Real(1) / kappa;
@@ -46,9 +46,9 @@ struct phase_geometry {
   }
 
   Real kappa;
-  bool lifts_off;  // kappa > 1: D and A exist
-  Real tau_d{};    // detachment phase
-  Real tau_a{};    // attachment phase
+  bool lifts_off;          // kappa > 1: D and A exist
+  Real tau_d{};            // detachment phase
+  Real tau_a{};            // attachment phase
   Real lift_off_length{};  // length of L per period: tau_a - tau_d
   Real sticking_length{};  // length of S per period
   Real sin_boundary{};     // sin(2 pi tau_d) = sin(2 pi tau_a) = -1/kappa

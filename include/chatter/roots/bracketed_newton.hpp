@@ -32,10 +32,10 @@ struct newton_sample {
 
 template <real_number Real>
 struct root_bracket {
-  Real root;        // best estimate
-  Real lo;          // value > 0 here (or the initial lower end)
-  Real hi;          // value <= 0 here (or the initial upper end)
-  Real last_x;      // where the last evaluation was made
+  Real root;    // best estimate
+  Real lo;      // value > 0 here (or the initial lower end)
+  Real hi;      // value <= 0 here (or the initial upper end)
+  Real last_x;  // where the last evaluation was made
   int evaluations = 0;
   bool stopped = false;  // ended by the sample's stop flag
 };
@@ -59,8 +59,12 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
   const int max_evaluations = 4 * tol.bits() + 64;
   while (out.evaluations < max_evaluations) {
     const newton_sample<Real> sample = evaluate(x);
-    const newton_sample<Real> f{point(sample.value), point(sample.derivative), point(sample.second_derivative),
-                                point(sample.third_derivative), sample.stop, point(sample.fourth_derivative)};
+    const newton_sample<Real> f{point(sample.value),
+                                point(sample.derivative),
+                                point(sample.second_derivative),
+                                point(sample.third_derivative),
+                                sample.stop,
+                                point(sample.fourth_derivative)};
     ++out.evaluations;
     out.last_x = x;
     if (f.stop) {
@@ -95,8 +99,8 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
       const Real third = point(abs(f.third_derivative) + abs(f.fourth_derivative) * step);
       const Real second = point(abs(f.second_derivative) + third * step);
       const Real c2 = point(second / abs(2 * f.derivative));
-      const Real left = use_halley ? Real((c2 * c2 + third / abs(6 * f.derivative)) * step * step * step)
-                                   : Real(c2 * step * step);
+      const Real left =
+          use_halley ? Real((c2 * c2 + third / abs(6 * f.derivative)) * step * step * step) : Real(c2 * step * step);
       error_law_met = comparable_estimate(left) && point(4 * left) <= point(rel * abs(next));
     }
     if (is_finite(next) && (step <= point(rel * abs(x)) || (error_law_met && next >= out.lo && next <= out.hi))) {

@@ -173,8 +173,7 @@ Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, con
 }  // namespace detail
 
 template <real_number Real>
-landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real>& pieces,
-                            const tolerance<Real>& tol) {
+landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real>& pieces, const tolerance<Real>& tol) {
   using std::max;
   using std::min;
   const Real v0 = f.initial_velocity();

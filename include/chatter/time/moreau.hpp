@@ -30,8 +30,7 @@ template <real_number Real>
 class moreau_scheme {
  public:
   // Throws chatter::error unless h > 0 is finite.
-  moreau_scheme(const parameters<Real>& p, Real h, Real t0 = Real(0))
-      : p_(p), h_(std::move(h)), t0_(std::move(t0)) {
+  moreau_scheme(const parameters<Real>& p, Real h, Real t0 = Real(0)) : p_(p), h_(std::move(h)), t0_(std::move(t0)) {
     if (!is_finite(h_) || !(h_ > Real(0))) throw error("h must be finite and > 0");
     using std::cos;
     using std::sin;
