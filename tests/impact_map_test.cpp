@@ -324,5 +324,22 @@ TEST(ImpactMap, BackwardOrbitsEscapeInsteadOfHanging) {
   EXPECT_EQ(s.state, (impact_state<double>{0.0, 1e20}));
 }
 
+TEST(ImpactMap, FlightsBeyondTheShortestPieceEscape) {
+  // Just above kappa = 1 the lift-off phases last (1/pi) sqrt(2 (1 - 1/kappa)) = 6.7e-9 periods:
+  // a flight of 1e9 periods cannot place its piece ends apart in double, so the step is an escape
+  // (found by fuzzing: it threw an internal error). Shorter flights still fly, and the escape
+  // span of an ordinary kappa is untouched.
+  const double kappa = 1 + 0x1p-52;
+  const impact_map<double> map(parameters<double>(kappa, 0.5));
+  for (const direction d : {direction::forward, direction::backward}) {
+    const step_result<double> far = map.step({0.3, 1e9}, d);
+    EXPECT_EQ(far.what, event::escape);
+    EXPECT_EQ(far.state, (impact_state<double>{0.3, 1e9}));
+    EXPECT_EQ(map.step({0.3, 1e4}, d).what, event::flight);
+  }
+  const impact_map<double> ordinary(parameters<double>(1.8, 0.8));
+  EXPECT_EQ(ordinary.forward({0.3, 1e12}).what, event::flight);
+}
+
 }  // namespace
 }  // namespace chatter

@@ -83,7 +83,7 @@ template <real_number Real>
 class impact_map {
  public:
   explicit impact_map(const parameters<Real>& p, tolerance<Real> tol = {})
-      : params_(p), phases_(p.kappa()), constants_(p.kappa()), tol_(tol), resolvable_(resolvable_span()) {}
+      : params_(p), phases_(p.kappa()), constants_(p.kappa()), tol_(tol), resolvable_(resolvable_span(phases_)) {}
 
   const parameters<Real>& params() const { return params_; }
   const phase_geometry<Real>& phases() const { return phases_; }
@@ -97,9 +97,17 @@ class impact_map {
   }
 
  private:
-  static Real resolvable_span() {
+  // Flights and phases below this keep 10 bits of the phase and 4 of the shortest convexity piece
+  // (the lift-off phases L shrink like sqrt(kappa - 1) / pi as kappa -> 1; a flight whose piece
+  // ends round onto each other cannot be walked).
+  static Real resolvable_span(const phase_geometry<Real>& g) {
     using std::ldexp;
-    return ldexp(Real(1), precision_bits<Real>() - 10);
+    const Real phase_span = ldexp(Real(1), precision_bits<Real>() - 10);
+    if (!g.lifts_off) return phase_span;
+    const Real lift_off = point_estimate(g.lift_off_length);
+    const Real sticking = point_estimate(g.sticking_length);
+    const Real piece_span = ldexp(lift_off < sticking ? lift_off : sticking, precision_bits<Real>() - 4);
+    return piece_span < phase_span ? piece_span : phase_span;
   }
 
   // Whether the phases of a flight from tau with velocity v stay resolved.
@@ -141,7 +149,7 @@ class impact_map {
   phase_geometry<Real> phases_;
   flight_constants<Real> constants_;
   tolerance<Real> tol_;
-  Real resolvable_;  // phases and flight times below this keep 10 bits of phase
+  Real resolvable_;  // see resolvable_span
 };
 
 namespace detail {
