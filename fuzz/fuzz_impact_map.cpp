@@ -105,7 +105,7 @@ void check_step(const impact_map<double>& map, const impact_state<double>& x, co
 //   and its inverse for P^-1.
 // P then P^-1 (from x = start): |J^-1| e_end + e_start. P^-1 then P (from x = end): |J| e_start + e_end.
 // Near a grazing landing u -> 0 and the bound grows like 1 / u: that is the map's conditioning,
-// the reason tests/impact_map_test.cpp skips landings below 1e-3. The check allows `safety`
+// the reason tests/core/impact_map_test.cpp skips landings below 1e-3. The check allows `safety`
 // times the first-order estimate.
 constexpr real safety = 8;
 constexpr real pi = 3.141592653589793238462643383279502884L;

@@ -13,7 +13,7 @@ const decimal_parameter r08{"0.8", "0.8", 0, 1};
 decimal_parameter value(const char* text) { return {text, text, 0, 1}; }
 
 // Provenance: quad against mpfr:60 converge at these kappa with R = 33, 13, 43 and periods 7, 4, 15
-// (analysis_return_number_test.cpp; the CLI's return-number --precision quad,mpfr:60).
+// (return_number_test.cpp; the CLI's return-number --precision quad,mpfr:60).
 TEST(ProvenReturnNumber, ProvesTheConvergedValues) {
   struct expected {
     const char* kappa;

@@ -22,12 +22,12 @@ inline unsigned thread_count(int requested) {
 }
 
 // Calls work(i) for every i in [0, n) on `threads` threads; after each item,
-// progress(done) on the calling thread's behalf (serialised). The first exception
+// progress(done) with done = 1, 2, ..., n in order (serialised). The first exception
 // thrown by any item is rethrown here once all threads have stopped.
 template <class Work, class Progress>
 void parallel_for(std::int64_t n, unsigned threads, Work&& work, Progress&& progress) {
   std::atomic<std::int64_t> next{0};
-  std::atomic<std::int64_t> done{0};
+  std::int64_t done = 0;  // guarded
   std::mutex guard;
   std::exception_ptr failure;
   auto worker = [&] {
@@ -42,9 +42,9 @@ void parallel_for(std::int64_t n, unsigned threads, Work&& work, Progress&& prog
         next.store(n);
         return;
       }
-      const std::int64_t finished = done.fetch_add(1) + 1;
+      // Counted under the lock, so that progress sees 1, 2, ..., n in order.
       std::lock_guard<std::mutex> lock(guard);
-      progress(finished);
+      progress(++done);
     }
   };
   const unsigned count = static_cast<unsigned>(std::min<std::int64_t>(threads, std::max<std::int64_t>(n, 1)));

@@ -1,8 +1,8 @@
+#include "chatter/analysis/brute_force.hpp"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
-
-#include "chatter/analysis/brute_force.hpp"
 
 namespace chatter {
 namespace {

@@ -7,6 +7,8 @@
 // nearest 0.8 (0.8 + 4.4e-17) the threshold moves to 1.22346899414044071484...: the digits
 // beyond the 16th belong to r's representation. The paper's kappa_hat ~ 1.225 is read off
 // its Fig. 4.
+#include "chatter/analysis/threshold.hpp"
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -14,7 +16,6 @@
 #include <gtest/gtest.h>
 
 #include "chatter/analysis/lambda_map.hpp"
-#include "chatter/analysis/threshold.hpp"
 #include "chatter/chatter.hpp"
 
 namespace chatter {

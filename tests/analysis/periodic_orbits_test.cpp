@@ -1,3 +1,5 @@
+#include "chatter/analysis/periodic_orbits.hpp"
+
 #include <cmath>
 #include <random>
 #include <string>
@@ -5,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "chatter/analysis/brute_force.hpp"
-#include "chatter/analysis/periodic_orbits.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {

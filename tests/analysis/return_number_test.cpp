@@ -6,13 +6,14 @@
 // R = 43, tau_inf = 15.3610052028817393308..., period 15. At kappa = 1.8 they do not agree
 // (periods 231 in double, 737 quad, 1451 mpfr50, 1274 / 866 / 347 at 60 / 100 / 200 digits):
 // the event-driven period 231 measured earlier in double is an artefact of double.
+#include "chatter/analysis/return_number.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "chatter/analysis/return_number.hpp"
 #include "chatter/chatter.hpp"
 
 namespace chatter {

@@ -1,8 +1,9 @@
+#include "chatter/analysis/lambda_map.hpp"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "chatter/analysis/lambda_map.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {
