@@ -1,6 +1,7 @@
 #include "chatter/impact_map.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -281,6 +282,25 @@ TEST(ImpactMap, CostsAFewEvaluationsPerImpact) {
     ++n;
   }
   EXPECT_LT(static_cast<double>(total) / n, 12.0);
+}
+
+TEST(ImpactMap, TinyVelocityAtAPhaseBoundaryFollowsTheCubicLaw) {
+  // tau = 0.90625280945586506 lies within 4 eps of tau_A (kappa = 1.8), so double takes it as
+  // tau_A, where c = 0: xi = w s - (2 pi kappa cos(2 pi tau_A) / 3) s^3 lands at s^2 = 3 w / (2 pi
+  // kappa cos) with xi' = -2 w, and w' = 2 r w (closed form). Long double resolves the offset,
+  // c(tau) = 2.25e-16, and the flight is the parabola's: s = w / c, w' = r w (chatter map with
+  // --precision mpfr50 agrees to 19 digits). Where -s and -kappa sin(theta) s cancel in xi / s,
+  // their rounding noise (eps s = 1e-173 here) must not stand in for w (found by fuzzing).
+  const double tau = 0.90625280945586506;
+  const double w = 3.9256727858340543e-314;
+  const step_result<double> d = impact_map<double>(parameters<double>(1.8, 0.8)).forward({tau, w});
+  EXPECT_EQ(d.what, event::flight);
+  EXPECT_NEAR(d.state.w, 2 * 0.8 * w, 1e-6 * w);
+  const double cos_a = std::cos(2 * std::numbers::pi * tau);
+  EXPECT_NEAR(d.flight_time, std::sqrt(3 * w / (2 * std::numbers::pi * 1.8 * cos_a)), 1e-6 * d.flight_time);
+  EXPECT_LT(d.evaluations, 10);
+  const step_result<long double> l = impact_map<long double>(parameters<long double>(1.8L, 0.8L)).forward({tau, w});
+  EXPECT_NEAR(static_cast<double>(l.state.w), 0.8 * w, 1e-6 * w);
 }
 
 }  // namespace

@@ -39,6 +39,16 @@ TEST(BracketedNewton, ReachesTinyRootsInFewSteps) {
   EXPECT_LT(r.evaluations, 120);
 }
 
+TEST(BracketedNewton, HalleysStepSurvivesSubnormalValues) {
+  // f = x0^2 - x^2 with x0 = 1e-157: f is subnormal near the root, and f f' (1e-471) underflows.
+  // Formed from those products Halley's step rounded to 0 and the start passed for the root.
+  const double x0 = 1e-157;
+  auto f = [&](double x) { return newton_sample<double>{x0 * x0 - x * x, -2 * x, -2}; };
+  const root_bracket<double> r = bracketed_newton<double>(f, 1e-160, 1.0, 0.8e-157, tolerance<double>{});
+  // x0^2 = 1e-314 keeps 33 bits as a subnormal, so does the root.
+  EXPECT_NEAR(r.root, x0, 1e-9 * x0);
+}
+
 TEST(BracketedNewton, WorksInFiftyDigits) {
   auto f = [](const mpfr50& x) { return newton_sample<mpfr50>{2 - x * x, -2 * x}; };
   const tolerance<mpfr50> tol;

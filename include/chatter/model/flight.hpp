@@ -26,7 +26,8 @@ struct flight_constants {
         kappa_over_two_pi_sq(kappa_ / (Real(2) * chatter::pi<Real>() * chatter::pi<Real>())),
         sqrt_kappa_over_pi(sqrt_of(kappa_) / chatter::pi<Real>()),
         four_pi_sq(4 * chatter::pi<Real>() * chatter::pi<Real>()),
-        taylor_step_limit(root6(epsilon<Real>()) / (4 * chatter::pi<Real>())) {}
+        taylor_step_limit(root6(epsilon<Real>()) / (4 * chatter::pi<Real>())),
+        cancellation_floor(1024 * epsilon<Real>() * (1 + kappa_)) {}
 
   Real kappa;
   Real pi;
@@ -35,7 +36,8 @@ struct flight_constants {
   Real kappa_over_two_pi_sq;
   Real sqrt_kappa_over_pi;
   Real four_pi_sq;
-  Real taylor_step_limit;  // steps d with |2 pi d| < eps^(1/6) / 2
+  Real taylor_step_limit;   // steps d with |2 pi d| < eps^(1/6) / 2
+  Real cancellation_floor;  // 2^10 eps (1 + kappa): the rounding noise of xi / s, per unit s
 
  private:
   static Real sqrt_of(const Real& x) {
@@ -118,7 +120,8 @@ class flight {
         v_(std::move(velocity)),
         sin0_(std::move(sin_start)),
         cos0_(std::move(cos_start)),
-        gap0_(std::move(initial_gap)) {}
+        gap0_(std::move(initial_gap)),
+        c0_(Real(1) + k.kappa * sin0_) {}
 
   const Real& initial_velocity() const { return v_; }
   const Real& initial_gap() const { return gap0_; }
@@ -140,6 +143,11 @@ class flight {
     const Real versine = 2 * sp * sp;  // 1 - cos y without cancellation
     using std::abs;
     if (point_estimate(abs(y)) >= Real(1) / 2) return evaluate(s, sin_y, versine, derivatives);
+    if constexpr (!is_enclosure_v<Real>) {
+      // Where v and s^2 are below the rounding noise of the parts linear in s (eps s), those
+      // parts cancel with it: near a zero of c, with v tiny.
+      if (abs(v_) + s * s < k_->cancellation_floor * s) return near_zero_of_c(s, sp, sin_y, versine, derivatives);
+    }
     // Near s = 0 keep xi / s as the primary quantity: sp / s <= pi cannot
     // underflow, and the series carries sin y - y.
     const Real versine_over_s = 2 * sp * (sp / s);
@@ -214,6 +222,24 @@ class flight {
                     derivatives);
   }
 
+  // at() for floating point where -s and -kappa sin(theta) s nearly cancel: they are gathered
+  // into -c(tau) s, and what is left is of order s^2 and has no cancellation. Elsewhere the
+  // direct form is as accurate and cheaper.
+  flight_point<Real> near_zero_of_c(const Real& s, const Real& sp, const Real& sin_y, const Real& versine,
+                                    int derivatives) const {
+    const Real y = k_->two_pi * s;
+    const Real x = k_->pi * s;
+    // 2 pi^2 s - versine / s = -2 pi x (sin x - x) / x (x + sin x) / x, without cancellation.
+    const Real versine_defect = -2 * k_->pi * sin_minus_identity_over_identity(x, sp) * (x + sp);
+    const Real sin_defect = sin_minus_identity_over_identity(y, sin_y);  // (sin y - y) / y
+    const Real rate =
+        v_ - c0_ * s + k_->kappa_over_two_pi_sq * (sin0_ * versine_defect + cos0_ * k_->two_pi * sin_defect);
+    flight_point<Real> p = complete(s, gap0_ + rate * s, rate, Real(0), sin_y, versine, derivatives);
+    p.velocity = v_ - 2 * c0_ * s - k_->kappa_over_pi * (sin0_ * y * sin_defect + cos0_ * versine);
+    if (derivatives >= 2) p.acceleration = -2 * (c0_ - k_->kappa * (sin0_ * versine - cos0_ * sin_y));
+    return p;
+  }
+
   // forcing_rate: the forcing's part of (xi(s) - xi(0)) / s (used by enclosures only).
   flight_point<Real> complete(const Real& s, const Real& gap, const Real& rate, const Real& forcing_rate,
                               const Real& sin_y, const Real& versine, int derivatives) const {
@@ -236,6 +262,7 @@ class flight {
   Real sin0_;
   Real cos0_;
   Real gap0_;
+  Real c0_;  // c(tau) = 1 + kappa sin(theta) = -xi''(0) / 2
 };
 
 }  // namespace chatter

@@ -10,6 +10,7 @@
 // its comparisons are between exact points and its result is an estimate that the caller
 // proves (interval_newton.hpp).
 #include <cmath>
+#include <limits>
 
 #include "chatter/real.hpp"
 #include "chatter/roots/tolerance.hpp"
@@ -82,8 +83,18 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     // root: accepting it there converged onto the top of a flight (found by F^k near A).
     const Real newton_sq = point(f.derivative * f.derivative);
     const Real halley = point(2 * newton_sq - f.value * f.second_derivative);
-    const bool use_halley = comparable_estimate(halley) && halley > Real(0) && halley <= point(4 * newton_sq);
+    bool use_halley = comparable_estimate(halley) && halley > Real(0) && halley <= point(4 * newton_sq);
     Real next = point(use_halley ? Real(x - 2 * f.value * f.derivative / halley) : Real(x - f.value / f.derivative));
+    if constexpr (std::numeric_limits<Real>::has_denorm == std::denorm_present) {
+      if (newton_sq < std::numeric_limits<Real>::min()) {
+        // f'^2 and f f' underflow where the values are subnormal (a flight of w = 1e-314), and
+        // Halley's step rounds to 0: form it from Newton's, divided by 1 - newton f'' / 2 f'.
+        const Real newton = f.value / f.derivative;
+        const Real correction = Real(1) - newton * f.second_derivative / (2 * f.derivative);
+        use_halley = f.second_derivative != Real(0) && correction > Real(0) && correction <= Real(2);
+        next = use_halley ? Real(x - newton / correction) : Real(x - newton);
+      }
+    }
     Real step = point(abs(next - x));
     // Converged when the error left after this step is below the tolerance, which
     // saves the evaluation that would only confirm it. Once the step is small the
