@@ -15,10 +15,10 @@ if [ "$which" = all ]; then
 elif [[ " ${all[*]} " == *" $which "* ]]; then
   targets=("$which")
 else
-  echo "usage: $0 [${all[*]// /|}|all] [seconds]" >&2
+  (IFS='|'; echo "error: unknown target '$which' (usage: $0 [${all[*]}|all] [seconds])" >&2)
   exit 2
 fi
-[[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "seconds must be a positive whole number" >&2; exit 2; }
+[[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "error: seconds '$seconds' must be a positive whole number" >&2; exit 2; }
 
 scripts/install-deps.sh
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHATTER_FUZZ=ON \

@@ -33,3 +33,6 @@ add_test(NAME consumer.find_package
                  ${CMAKE_CXX_COMPILER})
 set_tests_properties(consumer.find_package PROPERTIES LABELS consumer)
 add_subdirectory(siconos)
+# Formatting drift (.clang-format) fails the tests, not only CI.
+add_test(NAME style.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(style.format PROPERTIES LABELS style)

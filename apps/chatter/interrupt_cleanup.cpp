@@ -4,7 +4,7 @@
 #include <atomic>
 #include <csignal>
 
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): sigaction is POSIX, not in <csignal>
 #include <unistd.h>
 
 namespace chatter::cli {

@@ -82,9 +82,7 @@ std::string shortened(const std::string& message) {
   return out.size() > 4 * longest + 200 ? out.substr(0, 4 * longest + 200) + "..." : out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_cli(int argc, char** argv) {
   using namespace chatter::cli;
   CLI::App app{"chatter: exact nonsmooth dynamics of the harmonically excited bouncing ball"};
   app.require_subcommand(1);
@@ -167,4 +165,18 @@ int main(int argc, char** argv) {
     std::cerr << "error: internal: " << shortened(e.what()) << '\n';
     return 3;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // What escapes run_cli (a failure while the options are declared) is still one line and exit 3.
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "error: internal: an unknown exception\n";
+  }
+  return 3;
 }

@@ -10,7 +10,7 @@ namespace {
 std::string whole_number_error(const std::string& text, std::int64_t lo, std::int64_t hi) {
   const std::string rule =
       "'" + text + "' is not a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
-  const std::string_view digits = text.size() > 0 && text[0] == '-' ? std::string_view(text).substr(1) : text;
+  const std::string_view digits = !text.empty() && text[0] == '-' ? std::string_view(text).substr(1) : text;
   if (digits.empty() || (digits.size() > 1 && digits[0] == '0')) return rule;
   for (char c : digits) {
     if (c < '0' || c > '9') return rule;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <memory>
 
 #include <cairo-svg.h>
@@ -60,13 +61,13 @@ void figure::points(const std::vector<double>& x, const std::vector<double>& y, 
 void figure::density(const std::vector<double>& x, const std::vector<double>& y) {
   raster_w_ = static_cast<int>(width_ - left - right);
   raster_h_ = static_cast<int>(height_ - top - bottom);
-  counts_.assign(static_cast<std::size_t>(raster_w_ * raster_h_), 0);
+  counts_.assign(static_cast<std::size_t>(raster_w_) * static_cast<std::size_t>(raster_h_), 0);
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
     const double u = (x[i] - x_.lo) / (x_.hi - x_.lo), v = (y[i] - y_.lo) / (y_.hi - y_.lo);
     if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1)) continue;
     const int px = std::min(raster_w_ - 1, static_cast<int>(u * raster_w_));
     const int py = std::min(raster_h_ - 1, static_cast<int>((1 - v) * raster_h_));
-    ++counts_[static_cast<std::size_t>(py * raster_w_ + px)];
+    ++counts_[static_cast<std::size_t>(py) * static_cast<std::size_t>(raster_w_) + static_cast<std::size_t>(px)];
   }
 }
 
@@ -91,9 +92,10 @@ void figure::save(const std::string& path) const {
     const int stride = cairo_image_surface_get_stride(raster);
     const double scale = std::log1p(static_cast<double>(most > 0 ? most : 1));
     for (int py = 0; py < raster_h_; ++py) {
-      auto* row = reinterpret_cast<std::uint32_t*>(data + py * stride);
+      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(py) * stride);
       for (int px = 0; px < raster_w_; ++px) {
-        const unsigned c = counts_[static_cast<std::size_t>(py * raster_w_ + px)];
+        const unsigned c =
+            counts_[static_cast<std::size_t>(py) * static_cast<std::size_t>(raster_w_) + static_cast<std::size_t>(px)];
         // One point: mid grey, so it shows; the busiest pixel: black.
         const double shade = c == 0 ? 1.0 : 0.55 * (1 - std::log1p(static_cast<double>(c)) / scale);
         const auto g = static_cast<std::uint32_t>(255 * shade);

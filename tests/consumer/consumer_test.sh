@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the built library into a scratch prefix and builds a consumer with find_package(chatter).
+# Installs the built library into a scratch prefix and builds consumers with find_package(chatter):
+# one of the library, one of its component hdf5 (every installed header comes with its library).
 set -euo pipefail
 build=$1
 source=$2
@@ -14,4 +15,9 @@ out=$("$tmp/build/consumer")
 case "$out" in
   0.596587494772237*) echo "consumer found chatter and computed P(0, 1) = $out" ;;
   *) echo "unexpected output: $out"; exit 1 ;;
+esac
+out=$("$tmp/build/consumer_hdf5" "$tmp/diagram.h5")
+case "$out" in
+  "1.8 0.25 0.5 0.75") echo "consumer found chatter::hdf5 and read back its diagram: $out" ;;
+  *) echo "unexpected output of the hdf5 consumer: $out"; exit 1 ;;
 esac
