@@ -90,8 +90,8 @@ TEST(DiscontinuitySets, BkEmanatesFromTheDetachmentPoint) {
 TEST(DiscontinuitySets, FlightsFromRestJustBeforeAttachmentStayShort) {
   // Regression: from (tau_A - d, 0) the ball lifts off and lands after 3 d (the local
   // cubic xi = |c0| s^2 - pi kappa cos(2 pi tau_A) s^3 / 3 with |c0| = 2 pi kappa cos(2 pi tau_A) d).
-  // At d = 8.4e-12 Halley's method used to converge onto the top of that flight, whose
-  // zero landing velocity made the next step a stick: F^k grew branches at P^k(D).
+  // At d = 8.4e-12 an unguarded Halley step converges onto the top of that flight, whose zero
+  // landing velocity makes the next step a stick and grows false branches of F^k at P^k(D).
   const impact_map<double> map(parameters<double>(1.2, 0.8));
   for (double d : {1e-6, 1e-9, 8.40106e-12}) {
     const step_result<double> s = map.forward({map.phases().tau_a - d, 0.0});

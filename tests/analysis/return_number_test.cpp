@@ -4,8 +4,8 @@
 // Reference values, all r = 0.8, computed with this library (follow_detachment_orbit) in
 // quad, mpfr50 and mpfr_dynamic at 60, 100 and 200 digits, which all agree at kappa = 1.4:
 // R = 43, tau_inf = 15.3610052028817393308..., period 15. At kappa = 1.8 they do not agree
-// (periods 231 in double, 737 quad, 1451 mpfr50, 1274 / 866 / 347 at 60 / 100 / 200 digits):
-// the event-driven period 231 measured earlier in double is an artefact of double.
+// (737 in quad, 1451 mpfr50, 1274 / 866 / 347 at 60 / 100 / 200 digits; the proven period is
+// 156): any period double gives there is an artefact of its rounding.
 #include "chatter/analysis/return_number.hpp"
 
 #include <algorithm>
@@ -165,9 +165,9 @@ TEST(ReturnNumber, ReliabilityAtKappa14And18) {
   EXPECT_EQ(q.low.R, 43);
   EXPECT_EQ(q.high.R, 43);
   EXPECT_EQ(q.high.period, 15);
-  // kappa = 1.8: double's period is not what quad finds (737): unconverged. (Double gave 231, and
-  // 171 after a change in the last bits of the landing solver: which wrong value it gives is
-  // rounding, so only that it is wrong is asserted.)
+  // kappa = 1.8: double's period is not what quad finds (737): unconverged. Which wrong value
+  // double gives depends on the last bits of the landing solver, so only that it is wrong is
+  // asserted.
   const return_number_result<double> e = return_number<double, quad>(1.8, 0.8, 10000);
   EXPECT_NE(e.low.period, 737);
   EXPECT_FALSE(e.converged);

@@ -197,9 +197,9 @@ TEST(ImpactMap, BackwardFromALiftOffPhaseFindsTheGrazingFlight) {
 }
 
 // Found by fuzz/fuzz_impact_map.cpp: from a phase with cos 2 pi tau < 0 a large kappa throws the
-// ball up for about kappa / pi periods even from w = 1, and the far-flight bound, which took the
-// worst case cos = 1, never let the walk jump: two evaluations per period (51 million at
-// kappa = 1e8, 1.3 s; hours at 1e12, and the int count overflows). The landings are the walk's.
+// ball up for about kappa / pi periods even from w = 1. A far-flight bound that takes the worst
+// case cos = 1 never lets the walk jump: two evaluations per period (51 million at kappa = 1e8,
+// 1.3 s; hours at 1e12, where an int count overflows). The landings are the walk's.
 TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
   struct far_case {
     double kappa;
@@ -227,10 +227,10 @@ TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
   EXPECT_LT(huge.forward({0.25, 0.0}).evaluations, 20);  // from rest: the stick rule lifts off at tau_D
 }
 
-// Found by fuzz/fuzz_impact_map.cpp: below 1 / max (5.6e-309) the solver's 1 / s overflowed, so
-// g' = -inf, Newton's step was zero and the first bisection point passed for the root
-// (kappa = 0: flight time 0.75 w, landing velocity 0.5 w); at the smallest subnormal the
-// bracket started at 0 and bisection never came down (w = 4.9e-324 landed after 4e-96).
+// Found by fuzz/fuzz_impact_map.cpp: below 1 / max (5.6e-309) a solver that forms 1 / s
+// overflows, so g' = -inf, Newton's step is zero and the first bisection point passes for the
+// root (kappa = 0: flight time 0.75 w, landing velocity 0.5 w); at the smallest subnormal a
+// bracket that starts at 0 never comes down (w = 4.9e-324 lands after 4e-96).
 TEST(ImpactMap, SubnormalVelocitiesFlyTheirFlightTime) {
   const impact_map<double> still(parameters<double>(0.0, 0.5));  // xi = w s - s^2: s = w exactly
   for (const double w : {5.4866389487661859e-310, 1e-320, 1e-300}) {
@@ -250,10 +250,10 @@ TEST(ImpactMap, SubnormalVelocitiesFlyTheirFlightTime) {
   EXPECT_LT(g.evaluations, 64);
 }
 
-// Found by fuzz/fuzz_impact_map.cpp (P^-1(P(x)) 2.8e-8 from x): Newton's error law took Halley's
-// constant at the first point only, where xi''' = 0 (cos 2 pi (tau + s) = 0), and accepted a step
-// of 0.09 after 1e4 periods whose error was 2.5e-8; the constants now drift over the step by
-// the next derivative (xi'''' = -4 pi^2 (xi'' + 2)). The reference is the same step in quad.
+// Found by fuzz/fuzz_impact_map.cpp (P^-1(P(x)) 2.8e-8 from x): an error law that takes Halley's
+// constant at the first point only, where xi''' = 0 (cos 2 pi (tau + s) = 0), accepts a step of
+// 0.09 after 1e4 periods whose error is 2.5e-8; the constants must drift over the step by the
+// next derivative (xi'''' = -4 pi^2 (xi'' + 2)). The reference is the same step in quad.
 TEST(ImpactMap, ALongFlightIsNotAcceptedOnAConstantThatVanishesAtThePoint) {
   const impact_map<double> map(parameters<double>(1.4, 0.95));
   const step_result<double> f = map.forward({-3.2, 10752.0});
@@ -327,7 +327,7 @@ TEST(ImpactMap, BackwardOrbitsEscapeInsteadOfHanging) {
 TEST(ImpactMap, FlightsBeyondTheShortestPieceEscape) {
   // Just above kappa = 1 the lift-off phases last (1/pi) sqrt(2 (1 - 1/kappa)) = 6.7e-9 periods:
   // a flight of 1e9 periods cannot place its piece ends apart in double, so the step is an escape
-  // (found by fuzzing: it threw an internal error). Shorter flights still fly, and the escape
+  // (found by fuzzing, as an internal error). Shorter flights still fly, and the escape
   // span of an ordinary kappa is untouched.
   const double kappa = 1 + 0x1p-52;
   const impact_map<double> map(parameters<double>(kappa, 0.5));

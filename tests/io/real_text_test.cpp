@@ -75,7 +75,7 @@ TEST(RealText, FarBelowMpfrsRangeIsZeroAndFarAboveIsRefused) {
   EXPECT_EQ(parse_real<mpfr_dynamic>(tiny), 0);
 }
 
-// Found by fuzz/fuzz_real_text.cpp: MPFR's -0 was written "0", which parses back to +0.
+// Found by fuzz/fuzz_real_text.cpp: MPFR's -0 must be written "-0"; "0" parses back to +0.
 TEST(RealText, MinusZeroKeepsItsSignInEveryPrecision) {
   EXPECT_EQ(format_real(-0.0), "-0");
   EXPECT_EQ(format_real(-0.0L), "-0");

@@ -38,7 +38,7 @@ TEST(StateText, ALineBeyondTheLimitStopsTheReadWithItsNumber) {
   EXPECT_EQ(read_lines(enough, {10, 2}).size(), 2U);
 }
 
-// Found by fuzz/fuzz_state_text.cpp: a last line without its newline was one line past the limit.
+// Found by fuzz/fuzz_state_text.cpp: a last line without its newline is a line, so it can be one past the limit.
 TEST(StateText, ALastLineWithoutNewlineCountsAgainstTheLimit) {
   std::istringstream over("1,1\n1,1\n1,1");
   EXPECT_THROW(read_lines(over, {10, 2}), error);

@@ -29,7 +29,7 @@ TEST(ParseGrid, TheRangeRunsUpwardsAndOnePointIsOneValue) {
   EXPECT_EQ(one[0], 1.5);
 }
 
-// Found by fuzz/fuzz_grid.cpp: -1e308:1e308:3 passed every rule, and its values were NaN and inf.
+// Found by fuzz/fuzz_grid.cpp: -1e308:1e308:3 passes every rule of the syntax, yet its values are NaN and inf.
 TEST(ParseGrid, RefusesARangeWhoseValuesWouldOverflow) {
   EXPECT_THROW(parse_grid<double>("-1e308:1e308:3"), error);
   EXPECT_THROW(parse_grid<double>("0:1.7e308:3"), error);  // (B - A) 2 overflows

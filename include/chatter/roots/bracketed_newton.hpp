@@ -79,7 +79,7 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     (f.value > Real(0) ? out.lo : out.hi) = x;
     // Halley's step where it corrects Newton's by at most a factor 2, else Newton's. Near
     // an extremum (f' -> 0) Halley's step tends to 2 f'/f'', towards the extremum, not a
-    // root: accepting it there converged onto the top of a flight (found by F^k near A).
+    // root: accepting it there converges onto the top of a flight (F^k near A shows it).
     const Real newton_sq = point(f.derivative * f.derivative);
     const Real halley = point(2 * newton_sq - f.value * f.second_derivative);
     const bool use_halley = comparable_estimate(halley) && halley > Real(0) && halley <= point(4 * newton_sq);
@@ -92,8 +92,8 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     // as the sum of the magnitudes (where the two terms cancel, higher orders
     // take over) and a factor 4 covers the constants drifting over the step.
     // The constants are those at x, drifted over the step by the next derivative: where f'''
-    // vanishes at x (a flight's phase with cos = 0) Halley's constant at x alone was 1e5 times
-    // too small, and a landing after 1e4 periods was accepted 2.5e-8 off.
+    // vanishes at x (a flight's phase with cos = 0) Halley's constant at x alone is 1e5 times
+    // too small, and would accept a landing after 1e4 periods 2.5e-8 off.
     bool error_law_met = false;
     if (f.second_derivative != Real(0) && step <= point(abs(x) / 1024)) {
       const Real third = point(abs(f.third_derivative) + abs(f.fourth_derivative) * step);

@@ -225,7 +225,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
     if constexpr (std::numeric_limits<Real>::has_denorm == std::denorm_present) {
       // Near the smallest subnormal v0 / (1 + kappa) rounds to 0, and bisection from 0 halves
-      // its way down from b: hundreds of steps, and no root (w = 4.9e-324 landed after 4e-96).
+      // its way down from b: hundreds of steps, and no root (w = 4.9e-324 would land after 4e-96).
       if (!(lo > Real(0))) lo = std::numeric_limits<Real>::denorm_min();
     }
     const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
