@@ -1,4 +1,4 @@
-# Examples are compiled and run as tests; the README quotes them.
+# Examples are compiled and run as tests; docs/library.md quotes them.
 add_executable(example_orbit orbit.cpp)
 target_link_libraries(example_orbit PRIVATE chatter::chatter chatter_warnings)
 add_test(NAME example.orbit COMMAND example_orbit)

@@ -33,3 +33,4 @@ add_test(NAME consumer.find_package
                  ${CMAKE_CXX_COMPILER})
 set_tests_properties(consumer.find_package PROPERTIES LABELS consumer)
 add_subdirectory(siconos)
+add_subdirectory(docs)

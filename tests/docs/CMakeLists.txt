@@ -1,0 +1,11 @@
+# The documentation as tests (label docs): the console transcripts of every page, one case per
+# page (docs.transcripts.README, docs.transcripts.cli, ...).
+file(GLOB chatter_doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+foreach(page ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
+  get_filename_component(name ${page} NAME_WE)
+  add_test(NAME docs.transcripts.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/transcripts_test.sh $<TARGET_FILE:chatter_cli> ${page}
+                   $<TARGET_FILE:example_orbit>)
+  set_tests_properties(docs.transcripts.${name} PROPERTIES LABELS docs TIMEOUT 60)
+endforeach()
+
