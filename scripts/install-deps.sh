@@ -3,7 +3,8 @@
 # Sourced or run by ./run and ./test; nothing is downloaded from anywhere else.
 set -euo pipefail
 packages=(g++ cmake make bc libsiconos-kernel-dev libsiconos-numerics-dev libgtest-dev libbenchmark-dev libcli11-dev libboost-dev libfmt-dev libmpfr-dev libgmp-dev libcairo2-dev pkg-config fonts-dejavu-core libhdf5-dev libflint-arb-dev
-          clang libfuzzer-14-dev)  # the last two: scripts/fuzz.sh (libFuzzer targets in fuzz/)
+          clang libfuzzer-14-dev  # scripts/fuzz.sh (libFuzzer targets in fuzz/)
+          doxygen)                # the API reference: target docs, test docs.doxygen
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,5 @@
 # The documentation as tests (label docs): the console transcripts of every page, one case per
-# page (docs.transcripts.README, docs.transcripts.cli, ...).
+# page (docs.transcripts.README, docs.transcripts.cli, ...), and the Doxygen build.
 file(GLOB chatter_doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
 foreach(page ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
   get_filename_component(name ${page} NAME_WE)
@@ -9,3 +9,12 @@ foreach(page ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
   set_tests_properties(docs.transcripts.${name} PROPERTIES LABELS docs TIMEOUT 60)
 endforeach()
 
+# The target docs exists only when Doxygen was found (docs/CMakeLists.txt); without it the test is skipped.
+if(TARGET docs)
+  add_test(NAME docs.doxygen
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doxygen_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+                   ${PROJECT_BINARY_DIR}/docs)
+else()
+  add_test(NAME docs.doxygen COMMAND bash -c "echo 'doxygen is not installed (scripts/install-deps.sh installs it): skipped'; exit 77")
+endif()
+set_tests_properties(docs.doxygen PROPERTIES LABELS docs TIMEOUT 300 SKIP_RETURN_CODE 77)
