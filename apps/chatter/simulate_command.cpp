@@ -182,7 +182,7 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   reject_if_given(app, "--h", !moreau, "the time step belongs to --method moreau; --method event has no step");
   const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
   const double t_end = positive("--t-end", o.t_end);
-  // Beyond these a flight spans more than 1e6 periods, where double no longer resolves the phase.
+  // Beyond these a flight spans more than 1e6 periods, where double cannot resolve the phase.
   const double x0 = parse_checked<double>(
       "--x0", o.x0, [&](double x) { return x >= 0 && x <= 1e12 && !is_negative_decimal(o.x0); },
       "the initial gap must lie in [0, 1e12]");
