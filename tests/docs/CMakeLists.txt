@@ -8,6 +8,9 @@ foreach(page ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
                    $<TARGET_FILE:example_orbit>)
   set_tests_properties(docs.transcripts.${name} PROPERTIES LABELS docs TIMEOUT 60)
 endforeach()
+add_test(NAME docs.transcripts_checker
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/transcripts_selftest.sh $<TARGET_FILE:chatter_cli>)
+set_tests_properties(docs.transcripts_checker PROPERTIES LABELS docs TIMEOUT 60)
 
 # The target docs exists only when Doxygen was found (docs/CMakeLists.txt); without it the test is skipped.
 if(TARGET docs)
