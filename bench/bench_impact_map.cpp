@@ -7,7 +7,7 @@
 // number it counts as zero and the stick rule applies. Without that, double
 // would sit at a subnormal false fixed point for good.
 //
-// Run: build/bin/bench_impact_map   (Release build; see README for figures)
+// Run: build/bin/bench_impact_map   (Release build; docs/performance.md has the figures)
 #include <limits>
 #include <vector>
 

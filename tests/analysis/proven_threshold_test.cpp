@@ -7,7 +7,7 @@
 namespace chatter {
 namespace {
 
-// Provenance: threshold --r 0.8 --precision mpfr:60 (README), the bisection at 60 digits.
+// Provenance: threshold --r 0.8 --precision mpfr:60 (docs/results.md), the bisection at 60 digits.
 constexpr const char* kappa_hat_08_mpfr60 = "1.223468994140440763106224468806777830069978684047143";
 
 TEST(ProvenThreshold, EnclosesKappaHatAtR08BelowTenToTheMinus30) {

@@ -1,5 +1,6 @@
 # The documentation as tests (label docs): the console transcripts of every page, one case per
-# page (docs.transcripts.README, docs.transcripts.cli, ...), and the Doxygen build.
+# page (docs.transcripts.README, docs.transcripts.cli, ...), the files the pages quote, and the
+# Doxygen build.
 file(GLOB chatter_doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
 foreach(page ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
   get_filename_component(name ${page} NAME_WE)
@@ -11,6 +12,9 @@ endforeach()
 add_test(NAME docs.transcripts_checker
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/transcripts_selftest.sh $<TARGET_FILE:chatter_cli>)
 set_tests_properties(docs.transcripts_checker PROPERTIES LABELS docs TIMEOUT 60)
+add_test(NAME docs.quotes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quotes_test.sh ${PROJECT_SOURCE_DIR}
+                                  ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
+set_tests_properties(docs.quotes PROPERTIES LABELS docs TIMEOUT 60)
 
 # The target docs exists only when Doxygen was found (docs/CMakeLists.txt); without it the test is skipped.
 if(TARGET docs)
