@@ -36,3 +36,4 @@ add_subdirectory(siconos)
 # Formatting drift (.clang-format) fails the tests, not only CI.
 add_test(NAME style.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(style.format PROPERTIES LABELS style)
+add_subdirectory(docs)
