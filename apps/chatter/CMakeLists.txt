@@ -11,9 +11,11 @@ add_executable(chatter_cli
   build_info.cpp
   ${build_info_cpp}
   bifurcation_command.cpp
+  classify_command.cpp
   options.cpp
   curve_output.cpp
   discontinuity_command.cpp
+  divergence_command.cpp
   icr_command.cpp
   interrupt_cleanup.cpp
   lambda_command.cpp

@@ -11,7 +11,9 @@
 #include "bifurcation_command.hpp"
 #include "build_info.hpp"
 #include "chatter/error.hpp"
+#include "classify_command.hpp"
 #include "discontinuity_command.hpp"
+#include "divergence_command.hpp"
 #include "icr_command.hpp"
 #include "interrupt_cleanup.hpp"
 #include "lambda_command.hpp"
@@ -99,6 +101,14 @@ int main(int argc, char** argv) {
   bifurcation_options bifurcation;
   setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"),
                     bifurcation);
+  classify_options classify;
+  setup_classify(
+      *app.add_subcommand("classify", "Shares of a brute-force diagram: scattered, periodic, at zero flight time"),
+      classify);
+  divergence_options divergence;
+  setup_divergence(
+      *app.add_subcommand("divergence", "Where an orbit computed in lower precisions parts from a reference"),
+      divergence);
   lambda_options lambda;
   setup_lambda(*app.add_subcommand("lambda", "The lambda-map, its fixed point and the invariant parabola"), lambda);
   periodic_options periodic;
@@ -134,6 +144,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
+    if (app.got_subcommand("classify")) run_classify(classify, std::cout);
+    if (app.got_subcommand("divergence")) run_divergence(divergence, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
     if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
     if (app.got_subcommand("manifold")) run_manifold(manifold, std::cout);

@@ -50,6 +50,26 @@ CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value
   return app.add_option(name, value, help)->check(not_empty);
 }
 
+CLI::Option* add_inputs(CLI::App& app, const std::string& name, std::vector<std::string>& value,
+                        const std::string& help) {
+  return app.add_option(name, value, help)->check(not_empty);
+}
+
+std::vector<std::string> list_parts(std::string_view option, const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (parts.back().empty()) {
+      throw error((option.empty() ? "" : std::string(option) + " ") + "'" + text +
+                  "': a list A[,B...] has no empty part");
+    }
+    if (comma == std::string::npos) return parts;
+    start = comma + 1;
+  }
+}
+
 CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value,
                         const std::vector<std::string>& names, const std::string& help) {
   std::string list;

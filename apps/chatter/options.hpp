@@ -34,6 +34,14 @@ CLI::Option* add_count(CLI::App& app, const std::string& name, int& value, int l
 // A value kept as text (parsed later at the run's precision): never empty.
 CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value, const std::string& help);
 
+// Input files named on the command line (positional when name has no dash): none empty.
+CLI::Option* add_inputs(CLI::App& app, const std::string& name, std::vector<std::string>& value,
+                        const std::string& help);
+
+// A comma-separated list 'A[,B...]' split into its parts, none empty (the error names the option
+// unless it is empty, as in a validator, whose message CLI11 prefixes with the option).
+std::vector<std::string> list_parts(std::string_view option, const std::string& text);
+
 // One of the names (the first line of --help lists them).
 CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value,
                         const std::vector<std::string>& names, const std::string& help);

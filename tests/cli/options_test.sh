@@ -18,6 +18,7 @@ declare -A base=(
   [simulate]="simulate --kappa 1.1 --t-end 0.1"
   [return-number]="return-number --kappa 1.5"
   [threshold]="threshold"
+  [divergence]="divergence --kappa 1.8 -n 2"
 )
 # message SUB ARGS...: the error line of an invocation that must fail.
 message() {
