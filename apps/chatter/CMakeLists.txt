@@ -10,6 +10,7 @@ add_executable(chatter_cli
   main.cpp
   build_info.cpp
   ${build_info_cpp}
+  accumulations_command.cpp
   bifurcation_command.cpp
   classify_command.cpp
   options.cpp

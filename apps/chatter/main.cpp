@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "accumulations_command.hpp"
 #include "bifurcation_command.hpp"
 #include "build_info.hpp"
 #include "chatter/error.hpp"
@@ -98,6 +99,10 @@ int main(int argc, char** argv) {
   orbit_options orbit;
   CLI::App* orbit_app = app.add_subcommand("orbit", "The impact sequence from one state");
   setup_orbit(*orbit_app, orbit);
+  accumulations_options accumulations;
+  setup_accumulations(
+      *app.add_subcommand("accumulations", "The accumulation points one orbit meets under each --zeno policy"),
+      accumulations);
   bifurcation_options bifurcation;
   setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"),
                     bifurcation);
@@ -143,6 +148,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
+    if (app.got_subcommand("accumulations")) run_accumulations(accumulations, std::cout);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
     if (app.got_subcommand("classify")) run_classify(classify, std::cout);
     if (app.got_subcommand("divergence")) run_divergence(divergence, std::cout);

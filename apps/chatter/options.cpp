@@ -99,8 +99,31 @@ CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what) {
                        ", 0 to 1024 (default 0: all cores); the result does not depend on it");
 }
 
+namespace {
+const std::vector<std::string> zeno_names{"resolve", "stall", "underflow"};
+}  // namespace
+
 CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help) {
-  return add_choice(app, "--zeno", value, {"resolve", "stall", "underflow"}, help)->capture_default_str();
+  return add_choice(app, "--zeno", value, zeno_names, help)->capture_default_str();
+}
+
+CLI::Option* add_zeno_list(CLI::App& app, std::string& value, const std::string& help) {
+  return app.add_option("--zeno", value, help)
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              for (const std::string& part : list_parts("", text)) {
+                bool known = false;
+                for (const std::string& n : zeno_names) known = known || part == n;
+                if (!known) return "'" + part + "' is not one of resolve, stall, underflow";
+              }
+              return std::string();
+            } catch (const error& e) {
+              return std::string(e.what());
+            }
+          },
+          "{resolve, stall, underflow}[,...]"))
+      ->capture_default_str();
 }
 
 zeno_policy zeno_policy_named(std::string_view name) {

@@ -57,6 +57,8 @@ CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what = ""
 // --zeno resolve | stall | underflow; help says where it applies.
 CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help);
 zeno_policy zeno_policy_named(std::string_view name);
+// --zeno P[,P...], each by the rule of add_zeno.
+CLI::Option* add_zeno_list(CLI::App& app, std::string& value, const std::string& help);
 
 // --out style files (never empty) and --plot, whose name must end in .png or .svg.
 CLI::Option* add_output(CLI::App& app, const std::string& name, std::string& value, const std::string& help);

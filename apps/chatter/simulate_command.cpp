@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "chatter/analysis/event_intervals.hpp"
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
@@ -32,14 +33,22 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
   add_output(app, "--impacts", o.impacts, "Write the impacts, accumulations and contact phases here (CSV)");
   CLI::Option* plot = add_figure(app, o.plot, "Draw ball and table against time as PNG or SVG");
   app.add_flag("--plot-gap", o.plot_gap, "With --plot: draw the gap xi instead of ball and table")->needs(plot);
-  app.add_flag("--summary", o.summary, "Write one line of counts to standard output and nothing else");
+  CLI::Option* summary =
+      app.add_flag("--summary", o.summary, "Write one line of counts to standard output and nothing else");
+  app.add_flag("--intervals", o.intervals,
+               "Write the times between successive accumulation points (event) or contact phases (moreau) instead")
+      ->excludes(summary);
   add_text(app, "--g", o.g, "Gravity [m/s^2]: adds dimensional columns (needs --omega)");
   add_text(app, "--omega", o.omega, "Excitation frequency Omega [rad/s] (needs --g)");
   app.footer(
       "Time series columns: t (periods), gap xi, velocity w, table, ball (ball = gap + table), dimensionless;\n"
       "with --g and --omega also t_s, gap_m, velocity_m_s, table_m, ball_m (A = kappa g / Omega^2).\n"
       "Impacts columns: n, tau (impact phase, absolute), w (post-impact velocity), event, detail (tail impacts of\n"
-      "an accumulation; steps of a Moreau contact phase). Output files appear only when complete.");
+      "an accumulation; steps of a Moreau contact phase). Output files appear only when complete.\n"
+      "--intervals writes CSV 'events,distinct_intervals,intervals': the accumulation points (event) or contact\n"
+      "phases (moreau) of the run, how many different intervals between successive ones there are, each rounded\n"
+      "to 0.1 period, and each such interval with its count, 'Dxc' for c times D periods, space-separated in\n"
+      "increasing D.");
 }
 
 namespace {
@@ -73,6 +82,7 @@ struct result {
   std::string series;
   std::string impacts = "n,tau,w,event,detail\n";
   std::string summary;
+  std::vector<double> event_times;  // accumulation points (event), starts of contact phases (moreau)
 };
 
 void write_header(std::string& text, const units& u) {
@@ -109,6 +119,7 @@ result simulate_event(const simulate_options& o, const parameters<double>& p, do
         if ((n & 0xFFF) == 0) bar.update(std::llround(1000 * (s.state.tau - t0) / t_end), 1000);
         out.impacts += fmt::format("{},{},{},{},{}\n", n, format_real(s.state.tau), format_real(s.state.w),
                                    to_string(s.what), s.tail_impacts);
+        if (s.what == event::accumulation) out.event_times.push_back(s.state.tau);
       });
   write_header(out.series, u);
   for (const motion_sample<double>& s : m.sample(o.samples, t0 + t_end)) {
@@ -146,6 +157,7 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
     }
     if (book.run == 0 && previous_run >= 2) {
       out.impacts += fmt::format("{},{},0,contact,{}\n", ++row, format_real(scheme.time(contact_start)), previous_run);
+      out.event_times.push_back(scheme.time(contact_start));
     }
     previous_run = book.run;
     if (s.k % stride == 0) {
@@ -155,6 +167,7 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
   });
   if (book.run >= 2) {  // a contact phase still going at the end
     out.impacts += fmt::format("{},{},0,contact,{}\n", ++row, format_real(scheme.time(contact_start)), book.run);
+    out.event_times.push_back(scheme.time(contact_start));
   }
   out.summary = fmt::format("steps={} impacts={} contact_phases={}\n", steps, book.impacts, book.contact_phases);
   return out;
@@ -229,6 +242,14 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   }
   if (o.summary) {
     out << r.summary;
+  } else if (o.intervals) {
+    constexpr double resolution = 0.1;  // periods: the intervals of the paper's Fig. 2 differ by more
+    const std::map<std::int64_t, std::int64_t> counts = interval_counts(r.event_times, resolution);
+    std::string list;
+    for (const auto& [k, c] : counts) {
+      list += fmt::format("{}{:.1f}x{}", list.empty() ? "" : " ", static_cast<double>(k) * resolution, c);
+    }
+    out << fmt::format("events,distinct_intervals,intervals\n{},{},{}\n", r.event_times.size(), counts.size(), list);
   } else if (!series_file) {
     out << r.series;
   }

@@ -24,6 +24,7 @@ struct simulate_options {
   std::string impacts;
   std::string plot;
   bool summary = false;
+  bool intervals = false;
   std::string g;          // dimensional output: gravity [m/s^2]
   std::string omega;      // and excitation frequency [rad/s]
   std::string amplitude;  // table amplitude A [m]: with --g and --omega, instead of --kappa

@@ -19,6 +19,7 @@ declare -A base=(
   [return-number]="return-number --kappa 1.5"
   [threshold]="threshold"
   [divergence]="divergence --kappa 1.8 -n 2"
+  [accumulations]="accumulations --kappa 1.8 -n 2"
 )
 # message SUB ARGS...: the error line of an invocation that must fail.
 message() {

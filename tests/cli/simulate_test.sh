@@ -34,4 +34,19 @@ a1=$("$chatter" simulate --amplitude 0.0054936 --g 9.81 --omega 50 --r 0.8 --t-e
 a2=$("$chatter" simulate --kappa 1.4 --r 0.8 --t-end 30 --summary)
 [ "$a1" = "$a2" ] && pass || fail "amplitude 0.0054936 m at 50 rad/s is kappa 1.4: $a1 / $a2"
 
+# --intervals: the times between the accumulation points or contact phases of the --impacts file.
+"$chatter" simulate --kappa 1.4 --r 0.8 --t-end 200 --impacts "$tmp/ei.csv" --summary >/dev/null
+iv=$("$chatter" simulate --kappa 1.4 --r 0.8 --t-end 200 --intervals)
+n_acc=$(grep -c ',accumulation,' "$tmp/ei.csv")
+[ "$(echo "$iv" | head -1)" = "events,distinct_intervals,intervals" ] && [ "$(echo "$iv" | tail -1 | cut -d, -f1)" = "$n_acc" ] &&
+  pass || fail "event intervals: $iv vs $n_acc accumulations"
+# The exact motion at kappa = 1.4 is periodic with repeated chattering: one interval, an integer number of periods.
+[[ "$(echo "$iv" | tail -1)" =~ ^[0-9]+,1,[0-9]+\.0x[0-9]+$ ]] && pass || fail "one integer interval: $iv"
+"$chatter" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 2000 --h 1.23e-4 --impacts "$tmp/mc.csv" --summary >/dev/null
+mv=$("$chatter" simulate --method moreau --kappa 1.4 --r 0.8 --t-end 2000 --h 1.23e-4 --intervals | tail -1)
+grep ',contact,' "$tmp/mc.csv" | cut -d, -f2 | awk 'NR > 1 { printf "%.1f\n", $1 - p } { p = $1 }' | sort -n | uniq -c >"$tmp/mh"
+expected="$(grep -c ',contact,' "$tmp/mc.csv"),$(wc -l <"$tmp/mh"),$(awk '{ printf "%s%sx%s", (NR > 1 ? " " : ""), $2, $1 }' "$tmp/mh")"
+[ "$(echo "$mv" | cut -d, -f2)" -gt 1 ] && [ "$mv" = "$expected" ] && pass || fail "moreau intervals: '$mv', from the impacts file '$expected'"
+expect_error "intervals with summary" "" simulate --kappa 1.4 --r 0.8 --t-end 5 --intervals --summary
+
 finish

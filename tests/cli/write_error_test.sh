@@ -29,6 +29,7 @@ full "simulate" "" simulate --kappa 1.4 --r 0.8 --t-end 2
 full "bifurcation" "" bifurcation --kappa 0.5:2:5 --r 0.8 --transient 20 --record 2 --ics 2 --threads 1
 full "lambda" "" lambda --r 0.8
 full "divergence" "" divergence --kappa 1.8 --r 0.8 -n 5
+full "accumulations" "" accumulations --kappa 1.8 --r 0.8 -n 5
 "$chatter" bifurcation --kappa 1:2:3 --r 0.8 --transient 10 --record 3 --ics 2 >"$tmp/diagram.csv"
 full "classify" "" classify "$tmp/diagram.csv"
 full "periodic" "" periodic --r 0.8 --n-max 2
