@@ -10,10 +10,13 @@ add_executable(chatter_cli
   main.cpp
   build_info.cpp
   ${build_info_cpp}
+  accumulations_command.cpp
   bifurcation_command.cpp
+  classify_command.cpp
   options.cpp
   curve_output.cpp
   discontinuity_command.cpp
+  divergence_command.cpp
   icr_command.cpp
   interrupt_cleanup.cpp
   lambda_command.cpp

@@ -8,10 +8,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "accumulations_command.hpp"
 #include "bifurcation_command.hpp"
 #include "build_info.hpp"
 #include "chatter/error.hpp"
+#include "classify_command.hpp"
 #include "discontinuity_command.hpp"
+#include "divergence_command.hpp"
 #include "icr_command.hpp"
 #include "interrupt_cleanup.hpp"
 #include "lambda_command.hpp"
@@ -94,9 +97,21 @@ int run_cli(int argc, char** argv) {
   orbit_options orbit;
   CLI::App* orbit_app = app.add_subcommand("orbit", "The impact sequence from one state");
   setup_orbit(*orbit_app, orbit);
+  accumulations_options accumulations;
+  setup_accumulations(
+      *app.add_subcommand("accumulations", "The accumulation points one orbit meets under each --zeno policy"),
+      accumulations);
   bifurcation_options bifurcation;
   setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"),
                     bifurcation);
+  classify_options classify;
+  setup_classify(
+      *app.add_subcommand("classify", "Shares of a brute-force diagram: scattered, periodic, at zero flight time"),
+      classify);
+  divergence_options divergence;
+  setup_divergence(
+      *app.add_subcommand("divergence", "Where an orbit computed in lower precisions parts from a reference"),
+      divergence);
   lambda_options lambda;
   setup_lambda(*app.add_subcommand("lambda", "The lambda-map, its fixed point and the invariant parabola"), lambda);
   periodic_options periodic;
@@ -131,7 +146,10 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
+    if (app.got_subcommand("accumulations")) run_accumulations(accumulations, std::cout);
     if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
+    if (app.got_subcommand("classify")) run_classify(classify, std::cout);
+    if (app.got_subcommand("divergence")) run_divergence(divergence, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);
     if (app.got_subcommand("lambda")) run_lambda(lambda, std::cout);
     if (app.got_subcommand("manifold")) run_manifold(manifold, std::cout);

@@ -50,6 +50,26 @@ CLI::Option* add_text(CLI::App& app, const std::string& name, std::string& value
   return app.add_option(name, value, help)->check(not_empty);
 }
 
+CLI::Option* add_inputs(CLI::App& app, const std::string& name, std::vector<std::string>& value,
+                        const std::string& help) {
+  return app.add_option(name, value, help)->check(not_empty);
+}
+
+std::vector<std::string> list_parts(std::string_view option, const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (parts.back().empty()) {
+      throw error((option.empty() ? "" : std::string(option) + " ") + "'" + text +
+                  "': a list A[,B...] has no empty part");
+    }
+    if (comma == std::string::npos) return parts;
+    start = comma + 1;
+  }
+}
+
 CLI::Option* add_choice(CLI::App& app, const std::string& name, std::string& value,
                         const std::vector<std::string>& names, const std::string& help) {
   std::string list;
@@ -79,8 +99,31 @@ CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what) {
                        ", 0 to 1024 (default 0: all cores); the result does not depend on it");
 }
 
+namespace {
+const std::vector<std::string> zeno_names{"resolve", "stall", "underflow"};
+}  // namespace
+
 CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help) {
-  return add_choice(app, "--zeno", value, {"resolve", "stall", "underflow"}, help)->capture_default_str();
+  return add_choice(app, "--zeno", value, zeno_names, help)->capture_default_str();
+}
+
+CLI::Option* add_zeno_list(CLI::App& app, std::string& value, const std::string& help) {
+  return app.add_option("--zeno", value, help)
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              for (const std::string& part : list_parts("", text)) {
+                bool known = false;
+                for (const std::string& n : zeno_names) known = known || part == n;
+                if (!known) return "'" + part + "' is not one of resolve, stall, underflow";
+              }
+              return std::string();
+            } catch (const error& e) {
+              return std::string(e.what());
+            }
+          },
+          "{resolve, stall, underflow}[,...]"))
+      ->capture_default_str();
 }
 
 zeno_policy zeno_policy_named(std::string_view name) {
