@@ -40,8 +40,9 @@ void setup_icr(CLI::App& app, icr_options& o) {
       "its first return to w = 0 at (tau_C, 0); it exists for kappa >= kappa_hat. Writes its border 'tau,phase,w'\n"
       "(absolute tau from tau_D down to tau_C) with tau_C and the area on stderr; with --test the rows\n"
       "'tau,w,border,dynamic,entry' (inside by the border, inside by the dynamics: the ball comes to rest before the\n"
-      "next detachment instant; entry: impacts before the orbit enters the region, -1 if not within 20); with\n"
-      "--preimages J the rows 'phase,w,entry' of the grid (-1: not within J impacts).");
+      "next detachment instant; entry: impacts before the orbit enters the region, -1 if not within 20, -2 if\n"
+      "undecided: the orbit escapes the precision or reaches the safety cap first); with --preimages J the rows\n"
+      "'phase,w,entry' of the grid (-1: not within J impacts, -2: undecided).");
 }
 
 namespace {
@@ -84,7 +85,7 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
         const bool dynamic = chatters_before_detachment(map, x, 1000000).in_region();
         const chattering_entry_result<Real> e = chattering_entry(map, x, 20);
         text += fmt::format("{},{},{},{},{}\n", format_real(x.tau), format_real(x.w), icr->contains(x) ? 1 : 0,
-                            dynamic ? 1 : 0, e.status == entry_status::entered ? e.index : -1);
+                            dynamic ? 1 : 0, entry_code(e));
       }
     } else if (o.preimages >= 0) {
       progress_bar bar("icr");

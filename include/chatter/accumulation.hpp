@@ -110,13 +110,25 @@ Real proven_chattering_tail(const parameters<Real>& p, const impact_state<Real>&
   return hull(t_lo, t_hi);
 }
 
+// The second-order sum T above from (tau, w) with c(tau) > 0, however shallow the state: its
+// error is ~q^2 T. Floating point only (enclosures take proven_chattering_tail).
+template <real_number Real>
+Real second_order_tail(const parameters<Real>& p, const impact_state<Real>& x) {
+  using std::cos;
+  using std::sin;
+  const Real theta = two_pi<Real>() * reduce_phase(x.tau);
+  const Real c = Real(1) + p.kappa() * sin(theta);
+  const Real& r = p.r();
+  const Real beta = two_pi<Real>() * p.kappa() * cos(theta) / (3 * c * c);
+  const Real one(1);
+  return x.w / (c * (one - r)) - beta * (x.w * x.w / c) * (2 * r / ((one - r) * (one - r * r)) + one / (one - r * r));
+}
+
 // The time from (tau, w) to the accumulation point, if the chattering is deep enough
 // for the asymptotic tail to hold to the type's precision; 0 otherwise.
 template <real_number Real>
 Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
-  using std::cos;
   using std::sin;
-  using std::sqrt;
   if constexpr (is_enclosure_v<Real>) return proven_chattering_tail(p, x);
   const Real zero(0);
   if (!(x.w > zero)) return zero;
@@ -129,10 +141,7 @@ Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
   if (!(c > zero)) return zero;
   const Real q = two_pi<Real>() * p.kappa() * x.w / (c * c);
   if (!(q * q < epsilon<Real>())) return zero;
-  const Real& r = p.r();
-  const Real beta = two_pi<Real>() * p.kappa() * cos(theta) / (3 * c * c);
-  const Real one(1);
-  return x.w / (c * (one - r)) - beta * (x.w * x.w / c) * (2 * r / ((one - r) * (one - r * r)) + one / (one - r * r));
+  return second_order_tail(p, x);
 }
 
 // Impacts until w r^n falls below the underflow level (what the tail stands for in

@@ -35,8 +35,10 @@ TEST(DiscontinuitySets, Fig13BelowKappaHatTheFamiliesDoNotMeet) {
 }
 
 TEST(DiscontinuitySets, Fig14AboveKappaHatTheyCross) {
+  // The count of `chatter discontinuity --kappa 1.25 --r 0.8 --k 10` (docs/results.md, Fig. 14):
+  // B^j and F^k, j, k <= 10, in the view w <= 0.5 with the default tracking.
   const impact_map<double> map(parameters<double>(1.25, 0.8));
-  EXPECT_GT(crossings_between_families(map, 10, 0.5), 0U);
+  EXPECT_EQ(crossings_between_families(map, 10, 0.5), 58U);
 }
 
 TEST(DiscontinuitySets, PointsOfBkGrazeAfterKImpacts) {

@@ -70,11 +70,9 @@ TEST(Accumulation, SecondOrderTailBeatsTheLeadingTerm) {
   const double leading = w / (c * (1 - r));
   const double exact = static_cast<double>(exact_accumulation_time(kappa, r, {tau, w}) - quad(tau));
   const double q = 2 * M_PI * kappa * w / (c * c);
-  // The formula written out here is the one chattering_tail sums (which refuses a state
-  // this shallow in double, see the last line), so both orders can be compared at a w
-  // where their errors are far above rounding.
-  const double beta = 2 * M_PI * kappa * std::cos(2 * M_PI * tau) / (3 * c * c);
-  const double second = leading - beta * (w * w / c) * (2 * r / ((1 - r) * (1 - r * r)) + 1 / (1 - r * r));
+  // chattering_tail refuses a state this shallow in double (the last line); the sum it takes
+  // deeper down is compared here, where both orders' errors are far above rounding.
+  const double second = second_order_tail(p, impact_state<double>{tau, w});
   EXPECT_GT(std::abs(leading - exact), 0.1 * q * exact);
   EXPECT_LT(std::abs(second - exact), 10 * q * q * exact);
   EXPECT_EQ(chattering_tail(p, impact_state<double>{tau, w}), 0.0);  // too shallow for double

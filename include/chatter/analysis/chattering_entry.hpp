@@ -83,6 +83,23 @@ struct chattering_entry_result {
   const char* reason = nullptr;     // an undecided step (enclosures): the decision not settled
 };
 
+// The entry as one integer, as grids and tables store it: the index when entered, else one of these.
+inline constexpr int entry_code_not_within = -1;
+inline constexpr int entry_code_undecided = -2;
+
+template <real_number Real>
+int entry_code(const chattering_entry_result<Real>& e) {
+  switch (e.status) {
+    case entry_status::entered:
+      return static_cast<int>(e.index);
+    case entry_status::not_within:
+      return entry_code_not_within;
+    case entry_status::undecided:
+      break;
+  }
+  return entry_code_undecided;
+}
+
 // Impacts allowed past max_index before giving up: one chattering episode takes about
 // (bits / 2) ln 2 / (-ln r) explicit impacts before its tail is summed, a few thousand at
 // most even for MPFR with hundreds of digits at r = 0.95.
@@ -135,9 +152,9 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
   return chattering_entry(map, x, max_index, [](std::int64_t, const impact_state<Real>&) { return true; });
 }
 
-// The entry index on a grid of states: nx phases from phase_lo (cell centres, one period
-// wide at most) times ny velocities in (0, w_max]; -1 where the orbit does not enter by
-// max_index (or is undecided). Row-major from the lowest w; bit-identical for any threads.
+// The entry code (entry_code) on a grid of states: nx phases from phase_lo (cell centres, one
+// period wide at most) times ny velocities in (0, w_max]. Row-major from the lowest w;
+// bit-identical for any threads.
 template <real_number Real>
 std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, double phase_hi, double w_max, int nx,
                                   int ny, int max_index, unsigned threads,
@@ -146,7 +163,7 @@ std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, 
   if (!(phase_hi > phase_lo && phase_hi - phase_lo <= 1 && w_max > 0)) {
     throw error("entry index grid: phases must span (0, 1] periods and w_max must be > 0");
   }
-  std::vector<int> out(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
+  std::vector<int> out(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), entry_code_undecided);
   parallel_for(
       ny, threads,
       [&](std::int64_t j) {
@@ -154,7 +171,7 @@ std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, 
           const impact_state<Real> x{Real(phase_lo + (phase_hi - phase_lo) * (i + 0.5) / nx),
                                      Real(w_max * (static_cast<double>(j) + 0.5) / ny)};
           const chattering_entry_result<Real> e = chattering_entry(map, x, max_index);
-          if (e.status == entry_status::entered) out[static_cast<std::size_t>(j) * nx + i] = static_cast<int>(e.index);
+          out[static_cast<std::size_t>(j) * nx + i] = entry_code(e);
         }
       },
       [&](std::int64_t done) {
