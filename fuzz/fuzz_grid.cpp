@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "chatter/error.hpp"
+#include "chatter/io/grid_text.hpp"
 #include "chatter/io/real_text.hpp"
 #include "chatter/real_types.hpp"
-#include "chatter/sweep/grid.hpp"
 #include "fuzz_check.hpp"
 
 namespace {

@@ -13,7 +13,7 @@
 
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/chatter.hpp"
-#include "chatter/sweep/grid.hpp"
+#include "chatter/io/grid_text.hpp"
 
 namespace chatter::cli {
 

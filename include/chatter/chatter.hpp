@@ -4,6 +4,7 @@
 #include "chatter/ball.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
+#include "chatter/io/grid_text.hpp"
 #include "chatter/io/real_text.hpp"
 #include "chatter/io/state_text.hpp"
 #include "chatter/iterate.hpp"

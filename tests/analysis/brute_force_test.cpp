@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "chatter/io/grid_text.hpp"
+
 namespace chatter {
 namespace {
 

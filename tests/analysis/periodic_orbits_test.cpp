@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "chatter/analysis/brute_force.hpp"
+#include "chatter/io/grid_text.hpp"
 #include "chatter/real_types.hpp"
 
 namespace chatter {

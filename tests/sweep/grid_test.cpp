@@ -1,43 +1,39 @@
-// The grid parser A:B:N: its count rule holds at the boundary, whatever the number of digits.
 #include "chatter/sweep/grid.hpp"
 
-#include <gtest/gtest.h>
+#include <set>
 
-#include "chatter/error.hpp"
-#include "chatter/real_types.hpp"
+#include <gtest/gtest.h>
 
 namespace chatter {
 namespace {
 
-TEST(ParseGrid, CountsUpToOneBillion) {
-  EXPECT_EQ(parse_grid<double>("1:2:1000000000").n, 1000000000);
-  EXPECT_EQ(parse_grid<double>("1:2:0001000").n, 1000);  // leading zeros are digits
+TEST(LinearGrid, HitsBothEndsExactly) {
+  const linear_grid<double> g{0.3, 2.2, 1000};
+  EXPECT_EQ(g[0], 0.3);
+  EXPECT_EQ(g[999], 2.2);
+  EXPECT_EQ((linear_grid<double>{1.5, 1.5, 1})[0], 1.5);
 }
 
-TEST(ParseGrid, RejectsCountsBeyondOneBillionAndMalformedOnes) {
-  for (const char* bad : {"1:2:1000000001", "1:2:9999999999", "1:2:99999999999999999999", "1:2:0", "1:2:", "1:2:+5",
-                          "1:2:0x10", "1:2: 5", "1:2:5 ", "1:2:1e3"}) {
-    EXPECT_THROW(parse_grid<double>(bad), error) << bad;
-  }
+TEST(Mix64, IsSplitMix64) {
+  // The first outputs of SplitMix64 from state 0 (Vigna's reference generator: its state
+  // advances by the golden gamma, which mix64 adds before mixing).
+  EXPECT_EQ(mix64(0), 0xE220A8397B1DCDAFULL);
+  EXPECT_EQ(mix64(0x9E3779B97F4A7C15ULL), 0x6E789E6AA1B965F4ULL);
 }
 
-TEST(ParseGrid, TheRangeRunsUpwardsAndOnePointIsOneValue) {
-  EXPECT_THROW(parse_grid<double>("2:1:5"), error);
-  EXPECT_THROW(parse_grid<double>("1:2:1"), error);
-  const linear_grid<double> one = parse_grid<double>("1.5:1.5:1");
-  EXPECT_EQ(one.n, 1);
-  EXPECT_EQ(one[0], 1.5);
-}
-
-// Found by fuzz/fuzz_grid.cpp: -1e308:1e308:3 passes every rule of the syntax, yet its values are NaN and inf.
-TEST(ParseGrid, RefusesARangeWhoseValuesWouldOverflow) {
-  EXPECT_THROW(parse_grid<double>("-1e308:1e308:3"), error);
-  EXPECT_THROW(parse_grid<double>("0:1.7e308:3"), error);  // (B - A) 2 overflows
-  const linear_grid<double> wide = parse_grid<double>("-4e307:4e307:3");
-  EXPECT_EQ(wide[0], -4e307);
-  EXPECT_EQ(wide[1], 0.0);
-  EXPECT_EQ(wide[2], 4e307);
-  EXPECT_NO_THROW(parse_grid<quad>("-1e308:1e308:3"));  // quad has the range
+TEST(Uniform01, IsInTheUnitIntervalAndDependsOnEveryIndex) {
+  std::set<double> seen;
+  for (std::uint64_t i = 0; i < 4; ++i)
+    for (std::uint64_t j = 0; j < 4; ++j)
+      for (std::uint64_t k = 0; k < 4; ++k) {
+        const double u = uniform01(7, i, j, k);
+        EXPECT_GE(u, 0.0);
+        EXPECT_LT(u, 1.0);
+        EXPECT_EQ(u, uniform01(7, i, j, k));
+        seen.insert(u);
+      }
+  EXPECT_EQ(seen.size(), 64U);
+  EXPECT_NE(uniform01(7, 0, 0, 0), uniform01(8, 0, 0, 0));
 }
 
 }  // namespace
