@@ -49,6 +49,28 @@ TEST(BracketedNewton, HalleysStepSurvivesSubnormalValues) {
   EXPECT_NEAR(r.root, x0, 1e-9 * x0);
 }
 
+TEST(BracketedNewton, SaysWhyItStopped) {
+  auto sqrt2 = [](double x) { return newton_sample<double>{2 - x * x, -2 * x}; };
+  const root_bracket<double> c = bracketed_newton<double>(sqrt2, 0.0, 4.0, 1.0, tolerance<double>{});
+  EXPECT_EQ(c.reason, root_stop::converged);
+  EXPECT_TRUE(c.converged());
+  auto line = [](double x) { return newton_sample<double>{0.5 - x, -1}; };
+  EXPECT_EQ(bracketed_newton<double>(line, 0.0, 1.0, 0.5, tolerance<double>{}).reason, root_stop::exact);
+  // A step (no root, a sign change at 1/3) with a useless slope: only bisection gets there.
+  auto step = [](double x) { return newton_sample<double>{x < 1.0 / 3 ? 1.0 : -1.0, -1e-300}; };
+  const root_bracket<double> b = bracketed_newton<double>(step, 0.0, 1.0, 0.9, tolerance<double>(20));
+  EXPECT_EQ(b.reason, root_stop::bracketed);
+  EXPECT_NEAR(b.root, 1.0 / 3, 1e-5);
+  // Asked for 200 bits, double runs out of resolution first.
+  const root_bracket<double> res = bracketed_newton<double>(step, 0.0, 1.0, 0.9, tolerance<double>(200));
+  EXPECT_EQ(res.reason, root_stop::resolution);
+  EXPECT_TRUE(res.converged());
+  auto stop = [](double x) { return newton_sample<double>{1 - x, -1, 0, 0, true}; };
+  const root_bracket<double> s = bracketed_newton<double>(stop, 0.0, 2.0, 0.5, tolerance<double>{});
+  EXPECT_EQ(s.reason, root_stop::sampled);
+  EXPECT_FALSE(s.converged());
+}
+
 TEST(BracketedNewton, WorksInFiftyDigits) {
   auto f = [](const mpfr50& x) { return newton_sample<mpfr50>{2 - x * x, -2 * x}; };
   const tolerance<mpfr50> tol;

@@ -31,6 +31,16 @@ struct newton_sample {
   Real fourth_derivative = Real(0);
 };
 
+// Why the search ended.
+enum class root_stop {
+  converged,   // the last step, or the error it leaves, is below the tolerance
+  bracketed,   // the bracket is narrower than the tolerance
+  exact,       // a value of exactly zero
+  resolution,  // the next point rounds onto the last: the type resolves no more
+  sampled,     // the sample's stop flag (the caller learned what it needed)
+  budget,      // 4 bits + 64 evaluations spent without any of the above: not converged
+};
+
 template <real_number Real>
 struct root_bracket {
   Real root;    // best estimate
@@ -39,6 +49,10 @@ struct root_bracket {
   Real last_x;  // where the last evaluation was made
   int evaluations = 0;
   bool stopped = false;  // ended by the sample's stop flag
+  root_stop reason = root_stop::budget;
+
+  // Whether root is the root to the tolerance (or to the type's resolution).
+  bool converged() const { return reason != root_stop::budget && reason != root_stop::sampled; }
 };
 
 template <real_number Real, class Evaluate>
@@ -71,10 +85,12 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     if (f.stop) {
       out.root = x;
       out.stopped = true;
+      out.reason = root_stop::sampled;
       break;
     }
     if (f.value == Real(0)) {
       out.root = out.lo = out.hi = x;
+      out.reason = root_stop::exact;
       break;
     }
     (f.value > Real(0) ? out.lo : out.hi) = x;
@@ -116,6 +132,7 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     }
     if (is_finite(next) && (step <= point(rel * abs(x)) || (error_law_met && next >= out.lo && next <= out.hi))) {
       out.root = next;
+      out.reason = root_stop::converged;
       break;
     }
     if (!is_finite(next) || !(next > out.lo && next < out.hi) || !(step <= point(previous_step / 2))) {
@@ -124,7 +141,14 @@ root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real 
     }
     previous_step = step;
     out.root = next;
-    if (point(out.hi - out.lo) <= point(rel * abs(out.hi)) || next == x) break;
+    if (point(out.hi - out.lo) <= point(rel * abs(out.hi))) {
+      out.reason = root_stop::bracketed;
+      break;
+    }
+    if (next == x) {
+      out.reason = root_stop::resolution;
+      break;
+    }
     x = next;
   }
   return out;

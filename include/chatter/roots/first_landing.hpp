@@ -140,6 +140,7 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
     return prove_from(point_estimate(r.root), r.evaluations);
   }
   const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tol);
+  if (!r.converged()) throw error("internal: the landing search spent its evaluations without converging");
   // The root lies within a converged step of the last evaluation: carrying xi'
   // over that step is as accurate as a new evaluation, and cheaper.
   Real v = f.velocity_after(last, Real(r.root - last.s));
