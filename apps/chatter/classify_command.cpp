@@ -101,8 +101,8 @@ window_tally classify_diagram(const std::string& path, double kappa_min, const w
       keep = kappa >= kappa_min;
     }
     if (n != static_cast<std::int64_t>(window.size()) + 1) {
-      throw error(where + ": n = " + std::to_string(n) + " where " + std::to_string(window.size() + 1) +
-                  " continues the trajectory kappa,ic = " + key);
+      throw error(
+          fmt::format("{}: n = {} where {} continues the trajectory kappa,ic = {}", where, n, window.size() + 1, key));
     }
     window.push_back(flight_time);
   }

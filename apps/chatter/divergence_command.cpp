@@ -67,6 +67,7 @@ void run_divergence(const divergence_options& o, std::ostream& out) {
   }
   std::vector<double> thresholds;
   const std::vector<std::string> threshold_texts = list_parts("--thresholds", o.thresholds);
+  thresholds.reserve(threshold_texts.size());
   for (const std::string& t : threshold_texts) {
     thresholds.push_back(parse_checked<double>(
         "--thresholds", t, [](double x) { return x > 0 && std::isfinite(x); }, "a threshold must be finite and > 0"));
