@@ -227,6 +227,34 @@ void explain_mismatch(const std::string& story, const flight_errors& e, real t, 
             format_real(static_cast<double>(safety * (resolution + moved))) + ")");
 }
 
+// The second step landed at x.tau + t, t < 0, before the state x it should have returned to: the
+// flight from x, continued back in time, dips below the table on (t, 0), and the first step's
+// error at the far end (far_error, d the time from the dip to it) may lift it above: then the
+// landing at x is lost and the next root back is taken.
+void explain_dip(const std::string& story, const flight_errors& e, real t, const impact_state<double>& x,
+                 const error_pair& far_error) {
+  constexpr int samples = 4096;
+  real dip = 0;
+  real at = 0;
+  for (int i = 1; i < samples; ++i) {
+    const real s = t * i / samples;
+    const real g = gap_after(x.tau, x.w, s, e.k2);
+    if (g < dip) {
+      dip = g;
+      at = s;
+    }
+  }
+  check(dip < 0, story + ": lands before x, but the flight through x stays above the table in between");
+  const real d = e.s - at;
+  const real g_scale = x.w * -at + at * at + e.k2 * (2 + 2 * pi * -at);
+  const real resolution = 16 * eps * g_scale;
+  const real moved = (e.v_size + e.k2 * 2 * pi * (2 + 2 * pi * d)) * far_error.tau + d * far_error.w;
+  check(-dip <= safety * (resolution + moved),
+        story + ": lands before x, and the flight through x dips " + format_real(static_cast<double>(-dip)) +
+            " below the table in between, more than the first step's error lifts it (" +
+            format_real(static_cast<double>(safety * (resolution + moved))) + ")");
+}
+
 std::string round_trip_story(const std::string& where, const char* path, const impact_state<double>& mid,
                              const impact_state<double>& got, const error_pair& b) {
   return where + " " + path + " via tau=" + format_real(mid.tau) + " w=" + format_real(mid.w) +
@@ -284,11 +312,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const error_pair bound = back_to_start(e);
       if (!within(back.state, x, bound)) {
         const std::string story = round_trip_story(where, "P^-1(P(x))", y, back.state, bound);
-        // Landed after x: a touch of the flight from x at t.
         const real t = static_cast<real>(back.state.tau) - x.tau;
-        check(t > 0 && t < e.s, story + ": misses x without a touch between x and P(x)");
-        explain_mismatch(story, e, t, e.s - t, gap_after(x.tau, x.w, t, e.k2), x.w, {e.at_end.tau, e.at_end.w / r},
-                         "P");
+        if (t < 0) {
+          // Landed before x: the second step's flight passed x's phase above the table. The flight
+          // through x, continued back before it, must dip below the table between the two landings
+          // by no more than the first step's error can lift it (a near-double root just before an
+          // impact on a steeply convex piece).
+          explain_dip(story, e, t, x, {e.at_end.tau, e.at_end.w / r});
+        } else {
+          // Landed after x: a touch of the flight from x at t.
+          check(t < e.s, story + ": misses x without a touch between x and P(x)");
+          explain_mismatch(story, e, t, e.s - t, gap_after(x.tau, x.w, t, e.k2), x.w, {e.at_end.tau, e.at_end.w / r},
+                           "P");
+        }
       }
     }
   }
