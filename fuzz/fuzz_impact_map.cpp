@@ -86,7 +86,11 @@ void check_step(const impact_map<double>& map, const impact_state<double>& x, co
   const double start = st.what == event::stick ? st.state.tau - st.flight_time : x.tau;
   const double expected = forward ? start + st.flight_time : start - st.flight_time;
   check(std::abs(st.state.tau - expected) <= 2 * eps * std::abs(st.state.tau), what + ": tau != start + flight time");
-  if (st.what == event::stick) check(start >= x.tau, what + ": lifts off before it landed");
+  // The lift-off phase comes back from tau' - flight time only to tau''s rounding (a flight of 3e7
+  // periods at kappa 1e8 from just before tau_D, which lies 1e-9 past the landing).
+  if (st.what == event::stick) {
+    check(start >= x.tau - 2 * eps * std::abs(st.state.tau), what + ": lifts off before it landed");
+  }
   check(forward ? st.state.tau >= x.tau : st.state.tau <= x.tau, what + ": time runs the wrong way");
 }
 
@@ -227,30 +231,35 @@ void explain_mismatch(const std::string& story, const flight_errors& e, real t, 
             format_real(static_cast<double>(safety * (resolution + moved))) + ")");
 }
 
-// The second step landed at x.tau + t, t < 0, before the state x it should have returned to: the
-// flight from x, continued back in time, dips below the table on (t, 0), and the first step's
-// error at the far end (far_error, d the time from the dip to it) may lift it above: then the
-// landing at x is lost and the next root back is taken.
-void explain_dip(const std::string& story, const flight_errors& e, real t, const impact_state<double>& x,
+// The second step landed beyond the state x it should have returned to, past it by time t (t < 0
+// back before x for P^-1, t > 0 after x for P): the flight through x (phase tau, relative velocity
+// v there), continued past x, dips below the table on the way, and the first step's error at the
+// far end (far_error) may lift it above: then the impact at x is lost and the next root is taken.
+// The gap is 0 at x itself, so a flight that only grazes x (w tiny for the forcing) passes; one that
+// crosses the table there steeply dips deep beyond it and does not.
+void explain_dip(const std::string& story, const flight_errors& e, real tau, real v, real t,
                  const error_pair& far_error) {
-  constexpr int samples = 4096;
   real dip = 0;
   real at = 0;
-  for (int i = 1; i < samples; ++i) {
-    const real s = t * i / samples;
-    const real g = gap_after(x.tau, x.w, s, e.k2);
+  auto sample = [&](real s) {
+    const real g = gap_after(tau, v, s, e.k2);
     if (g < dip) {
       dip = g;
       at = s;
     }
-  }
-  check(dip < 0, story + ": lands before x, but the flight through x stays above the table in between");
-  const real d = e.s - at;
-  const real g_scale = x.w * -at + at * at + e.k2 * (2 + 2 * pi * -at);
+  };
+  // Evenly over the span, and geometrically towards x, where a fast arrival on a steeply convex
+  // piece dips for a tiny time only.
+  constexpr int samples = 4096;
+  for (int i = 1; i < samples; ++i) sample(t * i / samples);
+  for (int k = 13; k < 80; ++k) sample(std::ldexp(t, -k));
+  const real past = std::abs(at);
+  const real d = e.s + past;  // from the far end, which lies on the other side of x
+  const real g_scale = std::abs(v) * past + past * past + e.k2 * (2 + 2 * pi * past);
   const real resolution = 16 * eps * g_scale;
   const real moved = (e.v_size + e.k2 * 2 * pi * (2 + 2 * pi * d)) * far_error.tau + d * far_error.w;
   check(-dip <= safety * (resolution + moved),
-        story + ": lands before x, and the flight through x dips " + format_real(static_cast<double>(-dip)) +
+        story + ": lands beyond x, and the flight through x dips " + format_real(static_cast<double>(-dip)) +
             " below the table in between, more than the first step's error lifts it (" +
             format_real(static_cast<double>(safety * (resolution + moved))) + ")");
 }
@@ -318,7 +327,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           // through x, continued back before it, must dip below the table between the two landings
           // by no more than the first step's error can lift it (a near-double root just before an
           // impact on a steeply convex piece).
-          explain_dip(story, e, t, x, {e.at_end.tau, e.at_end.w / r});
+          explain_dip(story, e, x.tau, x.w, t, {e.at_end.tau, e.at_end.w / r});
         } else {
           // Landed after x: a touch of the flight from x at t.
           check(t < e.s, story + ": misses x without a touch between x and P(x)");
@@ -341,8 +350,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Landed before x: a touch of the backward flight from x after backward time t, which is
         // the forward flight from the reflected phase 1/2 - tau with velocity w / r.
         const real t = static_cast<real>(x.tau) - again.state.tau;
-        check(t > 0 && t < e.s, story + ": misses x without a touch between P^-1(x) and x");
-        explain_mismatch(story, e, t, e.s - t, gap_after(0.5L - x.tau, x.w / r, t, e.k2), x.w / r, e.at_start, "P^-1");
+        if (t < 0) {
+          // Landed after x: the flight from z passed x's phase above the table (it arrives at x
+          // with relative velocity -w / r).
+          explain_dip(story, e, x.tau, -x.w / r, -t, e.at_start);
+        } else {
+          check(t < e.s, story + ": misses x without a touch between P^-1(x) and x");
+          explain_mismatch(story, e, t, e.s - t, gap_after(0.5L - x.tau, x.w / r, t, e.k2), x.w / r, e.at_start,
+                           "P^-1");
+        }
       }
     }
   }
