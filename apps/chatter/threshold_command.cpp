@@ -61,14 +61,14 @@ std::pair<std::string, int> common_prefix(const std::string& a, const std::strin
   return {prefix, digits};
 }
 
-// f() for one point r of the --r grid; its error names the option's text and the point.
+// The sweep's error at one point r of the --r grid, naming the option's text and the point.
 template <class F>
-auto at_r(const std::string& text, std::int64_t points, double r, F&& f) {
+auto naming_r(const std::string& text, std::int64_t points, F&& r_at, auto&& sweep) {
   try {
-    return f();
-  } catch (const error& e) {
+    return sweep();
+  } catch (const item_error& e) {
     throw error(points == 1 ? fmt::format("--r '{}': {}", text, e.what())
-                            : fmt::format("--r '{}' at r = {}: {}", text, r, e.what()));
+                            : fmt::format("--r '{}' at r = {}: {}", text, r_at(e.index()), e.what()));
   }
 }
 
@@ -87,20 +87,16 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
   }
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
-  std::vector<threshold_bracket<Real>> brackets(static_cast<std::size_t>(grid.n), {Real(0), Real(0), 0, false});
   progress_bar bar("threshold");
-  parallel_for(
-      grid.n, grid.n > 1 ? thread_count(o.threads) : 1U,
-      [&](std::int64_t i) {
-        const precision_scope<Real> worker(digits10);
-        brackets[static_cast<std::size_t>(i)] = at_r(o.r, grid.n, static_cast<double>(grid[i]), [&] {
-          // One r: progress within its bisection; a grid: r by r.
-          return kappa_hat<Real>(grid[i], bits, {},
-                                 grid.n == 1 ? std::function<void(double)>([&](double f) { bar.update_fraction(f); })
-                                             : std::function<void(double)>());
-        });
-      },
-      [&](std::int64_t done) { bar.update(done, grid.n); });
+  // One r: progress within its bisection; a grid: r by r.
+  const std::vector<threshold_bracket<Real>> brackets = naming_r(
+      o.r, grid.n, [&](std::int64_t i) { return static_cast<double>(grid[i]); },
+      [&] {
+        return kappa_hat_sweep<Real>(
+            grid, bits, digits10, thread_count(o.threads),
+            [&](std::int64_t done, std::int64_t total) { bar.update(done, total); },
+            [&](double f) { bar.update_fraction(f); });
+      });
   bar.finish();
   std::string text = "r,kappa_hat,digits,below,above,evaluations\n";
   std::vector<double> rs, ks;
@@ -139,17 +135,14 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   }
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
-  std::vector<proven_threshold> results(grid.size());
   progress_bar bar("threshold");
   const auto n = static_cast<std::int64_t>(grid.size());
-  parallel_for(
-      n, n > 1 ? thread_count(o.threads) : 1U,
-      [&](std::int64_t i) {
-        const decimal_parameter& r = grid[static_cast<std::size_t>(i)];
-        results[static_cast<std::size_t>(i)] =
-            at_r(o.r, n, r.estimate(), [&] { return proven_kappa_hat(r, digits, o.max_digits); });
-      },
-      [&](std::int64_t done) { bar.update(done, n); });
+  const std::vector<proven_threshold> results = naming_r(
+      o.r, n, [&](std::int64_t i) { return grid[static_cast<std::size_t>(i)].estimate(); },
+      [&] {
+        return proven_kappa_hat_sweep(grid, digits, o.max_digits, thread_count(o.threads),
+                                      [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+      });
   bar.finish();
   std::string text = "r,kappa_hat,digits,below,above,evaluations,proven\n";
   std::vector<double> rs, ks;

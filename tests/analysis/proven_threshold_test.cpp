@@ -2,6 +2,9 @@
 // and it contains the 60-digit MPFR bisection's value.
 #include "chatter/analysis/proven_threshold.hpp"
 
+#include <cstdint>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace chatter {
@@ -32,6 +35,24 @@ TEST(ProvenThreshold, ACeilingTooLowLeavesTheBracketUnproven) {
   EXPECT_TRUE(certainly_less(t.below, t.above));
   EXPECT_TRUE(certainly_less(t.below, ball::from_decimal(kappa_hat_08_mpfr60)));
   EXPECT_TRUE(certainly_greater(t.above, ball::from_decimal(kappa_hat_08_mpfr60)));
+}
+
+TEST(ProvenThreshold, TheSweepGivesEachRsOwnResult) {
+  const std::vector<decimal_parameter> r{{"0.6", "0.6", 0, 1}, {"0.9", "0.9", 0, 1}};
+  std::vector<std::int64_t> done;
+  const std::vector<proven_threshold> sweep =
+      proven_kappa_hat_sweep(r, 12, 200, 2, [&](std::int64_t d, std::int64_t total) {
+        EXPECT_EQ(total, 2);
+        done.push_back(d);
+      });
+  ASSERT_EQ(sweep.size(), 2U);
+  EXPECT_EQ(done, (std::vector<std::int64_t>{1, 2}));
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const proven_threshold one = proven_kappa_hat(r[i], 12, 200);
+    EXPECT_TRUE(sweep[i].proven);
+    EXPECT_EQ(sweep[i].below, one.below) << i;  // exact points: equal as points
+    EXPECT_EQ(sweep[i].above, one.above) << i;
+  }
 }
 
 }  // namespace

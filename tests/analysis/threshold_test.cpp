@@ -10,6 +10,7 @@
 #include "chatter/analysis/threshold.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,7 @@ const char* const reference_08 = "1.22346899414044076310622446880677783";
 TEST(Threshold, QuadBracketContainsTheMpfrValue) {
   const threshold_bracket<quad> b = kappa_hat<quad>(quad("0.8"), 90);  // 27 digits
   const quad ref(reference_08);
-  EXPECT_FALSE(b.undecided);
+  EXPECT_EQ(b.reason, root_stop::bracketed);
   EXPECT_LT(b.below, ref);
   EXPECT_GT(b.above, ref);
   EXPECT_LT(b.above - b.below, quad("1e-26"));
@@ -124,6 +125,58 @@ TEST(Threshold, ReportsTheBisectionsProgress) {
   EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
   EXPECT_GT(reported.back(), 0.9);
   EXPECT_LE(reported.back(), 1.05);
+}
+
+TEST(Threshold, TheSweepGivesEachROneByOnesBracket) {
+  const linear_grid<double> r{0.5, 0.9, 3};
+  std::vector<std::int64_t> done;
+  const std::vector<threshold_bracket<double>> sweep =
+      kappa_hat_sweep<double>(r, 40, 17, 2, [&](std::int64_t d, std::int64_t total) {
+        EXPECT_EQ(total, 3);
+        done.push_back(d);
+      });
+  ASSERT_EQ(sweep.size(), 3U);
+  EXPECT_EQ(done, (std::vector<std::int64_t>{1, 2, 3}));
+  for (std::int64_t i = 0; i < r.n; ++i) {
+    const threshold_bracket<double> one = kappa_hat<double>(r[i], 40);
+    EXPECT_EQ(sweep[static_cast<std::size_t>(i)].below, one.below) << i;
+    EXPECT_EQ(sweep[static_cast<std::size_t>(i)].above, one.above) << i;
+    EXPECT_EQ(sweep[static_cast<std::size_t>(i)].evaluations, one.evaluations) << i;
+  }
+}
+
+TEST(Threshold, TheSweepSaysWhichRFailed) {
+  const linear_grid<double> r{0.8, 0.9999999999999999, 2};
+  try {
+    kappa_hat_sweep<double>(r, 20, 17, 1, [](std::int64_t, std::int64_t) {});
+    FAIL() << "no error";
+  } catch (const item_error& e) {
+    EXPECT_EQ(e.index(), 1);
+    EXPECT_NE(std::string(e.what()).find("undecided"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Threshold, BeyondTheTypesBitsTheBisectionEndsAtItsResolution) {
+  // 60 bits asked of double: the bracket ends as two adjacent doubles, and says it is not the width asked.
+  const threshold_bracket<double> b = kappa_hat<double>(0.8, 60);
+  EXPECT_EQ(b.reason, root_stop::resolution);
+  EXPECT_FALSE(b.reached_width());
+  EXPECT_EQ(std::nextafter(b.below, 2.0), b.above);
+}
+
+TEST(Threshold, AnUndecidedKappaStopsTheBisectionWithTheLastProvenBracket) {
+  // Balls of 20 digits decide the predicate to about 10^-12 of kappa_hat (the orbit next to it
+  // loses digits at every impact); asked for 2^-80, the bisection meets a kappa they cannot
+  // decide and keeps the last proven bracket.
+  const precision_scope<ball> scope(20U);
+  const threshold_bracket<ball> b = kappa_hat<ball>(ball::from_decimal("0.8"), 80);
+  EXPECT_TRUE(b.undecided());
+  EXPECT_FALSE(b.reached_width());
+  const ball ref = ball::from_decimal(reference_08);
+  EXPECT_TRUE(certainly_less(b.below, ref));
+  EXPECT_TRUE(certainly_greater(b.above, ref));
+  EXPECT_EQ(detachment_side(b.below, ball::from_decimal("0.8")), threshold_side::below);
+  EXPECT_EQ(detachment_side(b.above, ball::from_decimal("0.8")), threshold_side::above);
 }
 
 TEST(Threshold, AnUndecidedKappaIsNamed) {

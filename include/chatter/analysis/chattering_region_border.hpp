@@ -11,6 +11,8 @@
 
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/invariant_manifold.hpp"
+#include "chatter/error.hpp"
+#include "chatter/roots/bisection.hpp"
 
 namespace chatter {
 
@@ -54,7 +56,7 @@ struct chattering_region_border {
   }
 };
 
-// tau_C to the precision of the type. The tracked arc meets w = 0 like a square root, so its
+// tau_C to the resolution of the type. The tracked arc meets w = 0 like a square root, so its
 // last point is only a few digits from (tau_C, 0). But tau_C is also where the zero-velocity
 // line enters the region: from (tau, 0) just after it the ball lifts off, lands and comes to
 // rest before tau_D; just before it, not. Bisection on that (dynamic) test, in a bracket of
@@ -68,12 +70,12 @@ Real refine_tau_c(const impact_map<Real>& map, const Real& tracked) {
   Real lo = tracked - Real(1) / 1000, hi = tracked + Real(1) / 1000;
   if (lo < lowest) lo = lowest;
   if (inside(lo) || !inside(hi)) return tracked;
-  for (int i = 0; i < precision_bits<Real>() + 4; ++i) {
-    const Real mid = (lo + hi) / 2;
-    if (!(mid > lo && mid < hi)) break;
-    (inside(mid) ? hi : lo) = mid;
-  }
-  return hi;
+  // A tolerance finer than the type: the bisection ends where no phase lies strictly inside.
+  const bisection_result<Real> b =
+      bisect([&](const Real& tau) { return inside(tau) ? bracket_side::hi : bracket_side::lo; }, lo, hi,
+             tolerance<Real>(precision_bits<Real>() + 4));
+  if (!b.converged()) throw error("internal: the bisection of tau_C did not reach the type's resolution");
+  return b.hi;
 }
 
 // Backward levels enough for the manifold to grow from d0 to the size of a period, four times

@@ -13,6 +13,7 @@
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/real.hpp"
+#include "chatter/roots/bisection.hpp"
 
 namespace chatter {
 
@@ -29,18 +30,18 @@ Real lambda_map(const Real& lambda, const Real& r) {
   return -r * (Real(1) - (Real(1) - lambda) / (t * t));
 }
 
-// The fixed point of f in (0, 2/3), by bisection on f(lambda) - lambda, which is
-// negative near 0 (f ~ r lambda) and grows without bound towards 2/3.
+// The fixed point of f in (0, 2/3), by bisection on the sign of f(lambda) - lambda, which is
+// negative near 0 (f ~ r lambda) and grows without bound towards 2/3; to 2 ulps of the type.
 template <real_number Real>
 Real lambda_fixed_point(const Real& r) {
   if (!(r > Real(0) && r < Real(1))) throw error("lambda map: r must lie in (0, 1)");
-  Real lo = epsilon<Real>();
-  Real hi = Real(2) / 3 * (Real(1) - epsilon<Real>());
-  for (int i = 0; i < 4 * precision_bits<Real>() && hi - lo > 2 * epsilon<Real>() * hi; ++i) {
-    const Real mid = (lo + hi) / 2;
-    (lambda_map(mid, r) - mid < Real(0) ? lo : hi) = mid;
-  }
-  return (lo + hi) / 2;
+  auto side = [&](const Real& lambda) {
+    return lambda_map(lambda, r) - lambda < Real(0) ? bracket_side::lo : bracket_side::hi;
+  };
+  const bisection_result<Real> b = bisect(side, epsilon<Real>(), Real(Real(2) / 3 * (Real(1) - epsilon<Real>())),
+                                          tolerance<Real>(precision_bits<Real>() - 2));
+  if (!b.converged()) throw error("internal: the fixed point of the lambda map did not converge");
+  return b.midpoint();
 }
 
 // The parabola's coefficient -2 pi kappa cos(2 pi tau_D) > 0 (kappa > 1).

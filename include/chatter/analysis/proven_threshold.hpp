@@ -3,11 +3,16 @@
 // every predicate decided on enclosures, r the decimal as typed. Both ends of the bracket are
 // exact points whose sides are proven (the detachment trajectory rests before tau_D + 1 at
 // `below`, and does not at `above`), so the change of side lies between them. Near kappa_hat the
-// decisions need more digits; a bisection stopped by an undecided kappa resumes from its last
-// proven bracket with twice the digits, up to a ceiling.
+// decisions need more digits; a bisection stopped by an undecided kappa (or by the resolution of
+// the working precision) resumes from its last proven bracket with twice the digits, up to a
+// ceiling.
+#include <cstdint>
+#include <vector>
+
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/analysis/threshold.hpp"
 #include "chatter/ball.hpp"
+#include "chatter/sweep/parallel.hpp"
 
 namespace chatter {
 
@@ -22,5 +27,26 @@ struct proven_threshold {
 // A bracket of relative width 10^-target_digits (about), climbing from target_digits + 20
 // working digits to at most max_digits.
 proven_threshold proven_kappa_hat(const decimal_parameter& r, int target_digits, int max_digits);
+
+// Over a list of r on `threads` threads, results by index; progress(done, total) after each r.
+// A chatter::error of one r is rethrown as item_error with that r's index.
+template <class Progress>
+std::vector<proven_threshold> proven_kappa_hat_sweep(const std::vector<decimal_parameter>& r, int target_digits,
+                                                     int max_digits, unsigned threads, Progress&& progress) {
+  std::vector<proven_threshold> results(r.size());
+  const auto n = static_cast<std::int64_t>(r.size());
+  parallel_for(
+      n, n > 1 ? threads : 1U,
+      [&](std::int64_t i) {
+        try {
+          results[static_cast<std::size_t>(i)] =
+              proven_kappa_hat(r[static_cast<std::size_t>(i)], target_digits, max_digits);
+        } catch (const error& e) {
+          throw item_error(i, e.what());
+        }
+      },
+      [&](std::int64_t done) { progress(done, n); });
+  return results;
+}
 
 }  // namespace chatter

@@ -28,10 +28,14 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
+#include "chatter/roots/bisection.hpp"
+#include "chatter/sweep/grid.hpp"
+#include "chatter/sweep/parallel.hpp"
 
 namespace chatter {
 
@@ -81,12 +85,16 @@ threshold_side detachment_side(const Real& kappa, const Real& r) {
 
 template <real_number Real>
 struct threshold_bracket {
-  Real below;       // detachment_side(below) == below
-  Real above;       // detachment_side(above) == above
-  int evaluations;  // predicate evaluations, the bracket search included
-  bool undecided;   // the bisection stopped at a kappa the precision cannot decide
+  Real below;                            // detachment_side(below) == below
+  Real above;                            // detachment_side(above) == above
+  int evaluations = 0;                   // predicate evaluations, the bracket search included
+  root_stop reason = root_stop::budget;  // why the bisection stopped (bisection.hpp)
 
   Real estimate() const { return (below + above) / 2; }
+  // The bisection stopped at a kappa the precision cannot decide; the bracket is the last proven one.
+  bool undecided() const { return reason == root_stop::undecided; }
+  // The bracket is as narrow as asked.
+  bool reached_width() const { return reason == root_stop::bracketed; }
 };
 
 // Smallest kappa (> 1) at which the scan looks for the first change of side, and its step:
@@ -99,31 +107,25 @@ struct threshold_scan {
 };
 
 // Halves a bracket (below, above) of kappa_hat(r) to a relative width of 2^-bits, or until a
-// kappa is undecided (then `undecided` is set and the bracket is the last proven one).
-// progress (optional) gets the fraction of the halvings done after each.
+// kappa is undecided or the type resolves no kappa inside (`reason` says which; the bracket is
+// the last proven one). progress (optional) gets the fraction of the halvings done after each.
 template <real_number Real>
 threshold_bracket<Real> refine_kappa_hat(const Real& r, threshold_bracket<Real> b, int bits,
                                          const std::function<void(double)>& progress = {}) {
-  using std::ldexp;
-  const Real width = ldexp(Real(1), -bits);
-  b.undecided = false;
-  const double halvings =
-      std::max(1.0, std::log2(static_cast<double>(point_estimate(Real((b.above - b.below) / b.above)))) + bits);
-  double done = 0;
-  // The kappa tried are points (midpoints on balls), so the bracket's ends are exact.
-  while (point_estimate(Real(b.above - b.below)) > point_estimate(Real(width * b.above))) {
-    const Real mid = point_estimate(Real((b.below + b.above) / 2));
-    if (!(mid > b.below && mid < b.above)) break;
-    ++b.evaluations;
-    const threshold_side s = detachment_side(mid, r);
-    if (s == threshold_side::undecided) {
-      b.undecided = true;
-      break;
+  auto side = [&](const Real& kappa) {
+    switch (detachment_side(kappa, r)) {
+      case threshold_side::below:
+        return bracket_side::lo;
+      case threshold_side::above:
+        return bracket_side::hi;
+      case threshold_side::undecided:
+        break;
     }
-    (s == threshold_side::below ? b.below : b.above) = mid;
-    if (progress) progress(++done / halvings);
-  }
-  return b;
+    return bracket_side::undecided;
+  };
+  const bisection_result<Real> h = bisect(side, b.below, b.above, tolerance<Real>(bits), {.progress = progress});
+  if (h.reason == root_stop::budget) throw error("internal: the bisection of kappa_hat spent its budget");
+  return {h.lo, h.hi, b.evaluations + h.evaluations, h.reason};
 }
 
 // A kappa in an error message (to double's digits: the scan's points are dyadic).
@@ -166,7 +168,7 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
       if (lo < closest_to_one)
         throw error("threshold: the detachment trajectory rests at no kappa above 1 that the scan tries");
     } while (side(lo) == threshold_side::above);
-    return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits, progress);
+    return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations}, bits, progress);
   }
   for (;;) {
     hi = lo + scan.step;
@@ -174,7 +176,31 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
     if (side(hi) == threshold_side::above) break;
     lo = hi;
   }
-  return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations, false}, bits, progress);
+  return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations}, bits, progress);
+}
+
+// kappa_hat over a grid of r on `threads` threads, brackets by grid index (bit-identical for any
+// thread count); progress(done, total) after each r, and for a single r within_one(fraction) as
+// its bisection goes. digits10 sets a run-time precision (mpfr_dynamic) in every worker thread.
+// A chatter::error of one r is rethrown as item_error with that r's index.
+template <real_number Real, class Progress>
+std::vector<threshold_bracket<Real>> kappa_hat_sweep(const linear_grid<Real>& r, int bits, unsigned digits10,
+                                                     unsigned threads, Progress&& progress,
+                                                     const std::function<void(double)>& within_one = {}) {
+  std::vector<threshold_bracket<Real>> brackets(static_cast<std::size_t>(r.n), {Real(0), Real(0)});
+  parallel_for(
+      r.n, r.n > 1 ? threads : 1U,
+      [&](std::int64_t i) {
+        const precision_scope<Real> worker(digits10);
+        try {
+          brackets[static_cast<std::size_t>(i)] =
+              kappa_hat<Real>(r[i], bits, {}, r.n == 1 ? within_one : std::function<void(double)>());
+        } catch (const error& e) {
+          throw item_error(i, e.what());
+        }
+      },
+      [&](std::int64_t done) { progress(done, r.n); });
+  return brackets;
 }
 
 }  // namespace chatter

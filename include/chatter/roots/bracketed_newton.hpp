@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "chatter/real.hpp"
+#include "chatter/roots/bisection.hpp"
 #include "chatter/roots/tolerance.hpp"
 
 namespace chatter {
@@ -31,16 +32,6 @@ struct newton_sample {
   Real fourth_derivative = Real(0);
 };
 
-// Why the search ended.
-enum class root_stop {
-  converged,   // the last step, or the error it leaves, is below the tolerance
-  bracketed,   // the bracket is narrower than the tolerance
-  exact,       // a value of exactly zero
-  resolution,  // the next point rounds onto the last: the type resolves no more
-  sampled,     // the sample's stop flag (the caller learned what it needed)
-  budget,      // 4 bits + 64 evaluations spent without any of the above: not converged
-};
-
 template <real_number Real>
 struct root_bracket {
   Real root;    // best estimate
@@ -52,26 +43,24 @@ struct root_bracket {
   root_stop reason = root_stop::budget;
 
   // Whether root is the root to the tolerance (or to the type's resolution).
-  bool converged() const { return reason != root_stop::budget && reason != root_stop::sampled; }
+  bool converged() const {
+    return reason != root_stop::budget && reason != root_stop::sampled && reason != root_stop::undecided;
+  }
 };
 
 template <real_number Real, class Evaluate>
 root_bracket<Real> bracketed_newton(Evaluate&& evaluate, Real lo, Real hi, Real x, const tolerance<Real>& tol) {
   using std::abs;
-  using std::sqrt;
   auto point = [](const Real& v) { return point_estimate(v); };
   const Real rel = point(tol.relative());
-  auto bisect = [&](const Real& a, const Real& b) {
-    if (a > Real(0) && b > 4 * a) return point(sqrt(a) * sqrt(b));
-    return point((a + b) / 2);
-  };
+  auto bisect = [](const Real& a, const Real& b) { return bracket_midpoint(a, b, bisection_midpoint::geometric); };
   lo = point(lo);
   hi = point(hi);
   x = point(x);
   if (!comparable_estimate(x) || !(x > lo && x < hi)) x = bisect(lo, hi);
   Real previous_step = point(2 * (hi - lo));
   root_bracket<Real> out{x, lo, hi, x, 0, false};
-  const int max_evaluations = 4 * tol.bits() + 64;
+  const int max_evaluations = root_search_budget(tol.bits());
   while (out.evaluations < max_evaluations) {
     const newton_sample<Real> sample = evaluate(x);
     const newton_sample<Real> f{point(sample.value),

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "chatter/error.hpp"
 #include "chatter/sweep/thread_caches.hpp"
 
 namespace chatter {
@@ -20,6 +21,17 @@ inline unsigned thread_count(int requested) {
   if (requested > 0) return static_cast<unsigned>(requested);
   return std::max(1U, std::thread::hardware_concurrency());
 }
+
+// A broken contract met by one item of a sweep: the item's own message, and which item it was
+// (so that a caller can name the grid point in its own terms).
+class item_error : public error {
+ public:
+  item_error(std::int64_t index, const std::string& message) : error(message), index_(index) {}
+  std::int64_t index() const { return index_; }
+
+ private:
+  std::int64_t index_;
+};
 
 // Calls work(i) for every i in [0, n) on `threads` threads; after each item,
 // progress(done) with done = 1, 2, ..., n in order (serialised). The first exception
