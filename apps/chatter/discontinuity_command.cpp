@@ -52,35 +52,23 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
     const bool with_f = o.sets.find('F') != std::string::npos;
     const int k_f = o.k_f > 0 ? o.k_f : o.k;
     if (o.k_f > 0 && !with_f) throw error("--k-f goes with --sets F or BF");
-    // Jobs: B^1..B^K, F^1..F^K, then the manifold; each fills its own slot.
-    std::vector<tracked_curve<Real>> b(o.k), f(k_f), w(o.manifold_levels > 0 ? 1 : 0);
-    const std::int64_t jobs = o.k + k_f + static_cast<std::int64_t>(w.size());
     progress_bar bar("discontinuity");
-    parallel_for(
-        jobs, thread_count(o.threads),
-        [&](std::int64_t j) {
-          if (j < o.k) {
-            if (with_b)
-              b[j] = discontinuity_set(map, direction::backward, static_cast<int>(j + 1), setup.view, setup.tracking);
-          } else if (j < o.k + k_f) {
-            if (with_f)
-              f[j - o.k] =
-                  discontinuity_set(map, direction::forward, static_cast<int>(j - o.k + 1), setup.view, setup.tracking);
-          } else {
-            manifold_settings<Real> s;
-            s.levels = o.manifold_levels;
-            s.view = setup.view;
-            s.tracking = setup.tracking;
-            w[0] = invariant_manifold(map, s);
-          }
-        },
-        [&](std::int64_t done) { bar.update(done, jobs); });
+    discontinuity_request request;
+    request.backward = with_b ? o.k : 0;
+    request.forward = with_f ? k_f : 0;
+    request.manifold_levels = o.manifold_levels;
+    request.view = setup.view;
+    request.tracking = setup.tracking;
+    const discontinuity_family<Real> sets = discontinuity_sets(
+        map, request, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+    const std::vector<tracked_curve<Real>>& b = sets.backward;
+    const std::vector<tracked_curve<Real>>& f = sets.forward;
     std::string text = "set,k,branch,s,tau,phase,w\n";
     for (int k = 1; k <= std::max(o.k, k_f); ++k) {
       if (with_b && k <= o.k) append_curve_rows(text, fmt::format("B,{},", k), b[k - 1]);
       if (with_f && k <= k_f) append_curve_rows(text, fmt::format("F,{},", k), f[k - 1]);
     }
-    if (!w.empty()) append_curve_rows(text, "W,0,", w[0]);
+    if (sets.manifold) append_curve_rows(text, "W,0,", *sets.manifold);
     std::size_t crossing_count = 0;
     if (crossing_file || figure_file) {
       std::string rows = "b_k,f_k,phase,w,s_b,s_f\n";
@@ -121,19 +109,20 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
                       setup.phase_from, k <= 4 ? fmt::format("B^{}", k) : "");
           }
         }
-        if (!w.empty()) add_curve(fig, w[0], {0, 0, 0}, 1.6, setup.phase_from, "manifold");
+        if (sets.manifold) add_curve(fig, *sets.manifold, {0, 0, 0}, 1.6, setup.phase_from, "manifold");
         if (!hx.empty()) fig.points(hx, hy, {0.85, 0.0, 0.0}, 2.5, "B^j \u2229 F^k");
         save_figure(fig, *figure_file);
       }
     }
     std::int64_t points = 0, jumps = 0, truncated = 0;
-    for (const auto* family : {&b, &f, &w}) {
-      for (const auto& c : *family) {
-        points += c.points();
-        jumps += c.jumps;
-        truncated += c.truncated ? 1 : 0;
-      }
-    }
+    auto tally = [&](const tracked_curve<Real>& c) {
+      points += c.points();
+      jumps += c.jumps;
+      truncated += c.truncated ? 1 : 0;
+    };
+    for (const auto& c : b) tally(c);
+    for (const auto& c : f) tally(c);
+    if (sets.manifold) tally(*sets.manifold);
     std::cerr << fmt::format(
         "discontinuity: {} points, {} discontinuities within the sets{}{}\n", points, jumps,
         crossing_file || figure_file ? fmt::format(", {} crossings of B^j and F^k", crossing_count) : "",

@@ -37,14 +37,30 @@ struct orbit_end {
   const char* reason = nullptr;  // undecided: the decision that was not settled
 };
 
+// One step of an orbit on the reduced phase as the map computed it, for observers that need its
+// own frame (the motion in time forms its segments' times there): `from` and `result` have
+// phases reduced by `periods` whole periods, and absolute(phase) = periods + phase.
+template <real_number Real>
+struct reduced_step {
+  std::int64_t n;            // the step's number, 1, 2, ...
+  Real periods;              // whole periods before the step
+  impact_state<Real> from;   // the state it started from (reduced phase)
+  step_result<Real> result;  // the map's result (phase reduced by `periods`, not yet by its own)
+
+  Real absolute(const Real& phase) const { return periods + phase; }
+};
+
 namespace detail {
 
 // The one orbit loop behind iterate and iterate_periodic. With Reduce, the map sees
 // the reduced phase and whole periods are counted apart; observer and result see
-// absolute phases either way.
+// absolute phases either way. An observer of reduced_step sees every step, the last one
+// too when it ends the orbit (rest, escape, undecided).
 template <bool Reduce, real_number Real, class Map, class Observer>
 orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::int64_t steps, Observer&& observer) {
   using std::floor;
+  constexpr bool sees_reduced_steps = std::is_invocable_v<Observer&, const reduced_step<Real>&>;
+  static_assert(Reduce || !sees_reduced_steps, "reduced steps exist only on the reduced phase");
   Real periods(0);
   impact_state<Real> x = start;
   if constexpr (Reduce) {
@@ -55,29 +71,42 @@ orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::
     if constexpr (Reduce) return impact_state<Real>{periods + y.tau, y.w};
     return y;
   };
+  // Whether the orbit goes on: an observer returning bool can end it.
+  auto goes_on = [](auto&& call) {
+    if constexpr (std::is_same_v<decltype(call()), bool>) {
+      return static_cast<bool>(call());
+    } else {
+      call();
+      return true;
+    }
+  };
   event last = event::flight;
   for (std::int64_t n = 1; n <= steps; ++n) {
     step_result<Real> r = map(x);
     last = r.what;
     if (r.what == event::rest || r.what == event::escape || r.what == event::undecided) {
+      if constexpr (sees_reduced_steps) observer(reduced_step<Real>{n, periods, x, r});
       return {absolute(x), n - 1, last, r.reason};
     }
-    x = r.state;
-    if constexpr (Reduce) {
-      const Real whole = floor(x.tau);
-      periods += whole;
-      x.tau -= whole;
-      r.state = absolute(x);
-    }
-    if (r.what == event::stuck) {  // the limit of the pure map: every later iterate is x
-      observer(n, r);
-      return {r.state, n, last};
-    }
-    if constexpr (std::is_same_v<decltype(observer(n, r)), bool>) {
-      if (!observer(n, r)) return {r.state, n, last};
+    auto advance = [&] {
+      x = r.state;
+      if constexpr (Reduce) {
+        const Real whole = floor(x.tau);
+        periods += whole;
+        x.tau -= whole;
+        r.state = absolute(x);
+      }
+    };
+    bool more = true;
+    if constexpr (sees_reduced_steps) {
+      const reduced_step<Real> step{n, periods, x, r};
+      advance();
+      more = goes_on([&] { return observer(step); });
     } else {
-      observer(n, r);
+      advance();
+      more = goes_on([&] { return observer(n, r); });
     }
+    if (r.what == event::stuck || !more) return {r.state, n, last};  // stuck: the pure map's limit for good
   }
   return {absolute(x), steps, last};
 }

@@ -1,6 +1,8 @@
 #include "chatter/analysis/discontinuity_sets.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -102,6 +104,58 @@ TEST(DiscontinuitySets, FlightsFromRestJustBeforeAttachmentStayShort) {
     EXPECT_GT(s.state.w, 0.0) << d;
     EXPECT_FALSE(std::signbit(s.state.w));
   }
+}
+
+// Every point of every branch, in order.
+std::vector<impact_state<double>> points_of(const tracked_curve<double>& c) {
+  std::vector<impact_state<double>> out;
+  for (const auto& branch : c.branches)
+    for (const curve_point<double>& p : branch) out.push_back(p.x);
+  return out;
+}
+
+TEST(DiscontinuitySets, TheFamilyHoldsEachCurveAsTrackedAlone) {
+  const impact_map<double> map(parameters<double>(2.0, 0.8));
+  discontinuity_request request;
+  request.backward = 3;
+  request.forward = 2;
+  request.manifold_levels = 10;
+  request.view = view(1.5);
+  std::int64_t last_done = 0, total = 0;
+  const discontinuity_family<double> sets = discontinuity_sets(map, request, 2, [&](std::int64_t d, std::int64_t t) {
+    EXPECT_EQ(d, last_done + 1);
+    last_done = d;
+    total = t;
+  });
+  EXPECT_EQ(total, 6);
+  EXPECT_EQ(last_done, 6);
+  ASSERT_EQ(sets.backward.size(), 3U);
+  ASSERT_EQ(sets.forward.size(), 2U);
+  ASSERT_TRUE(sets.manifold.has_value());
+  for (int k = 1; k <= 3; ++k) {
+    EXPECT_EQ(points_of(sets.backward[k - 1]), points_of(discontinuity_set(map, direction::backward, k, view(1.5))))
+        << k;
+  }
+  for (int k = 1; k <= 2; ++k) {
+    EXPECT_EQ(points_of(sets.forward[k - 1]), points_of(discontinuity_set(map, direction::forward, k, view(1.5)))) << k;
+  }
+  manifold_settings<double> m;
+  m.levels = 10;
+  m.view = view(1.5);
+  EXPECT_EQ(points_of(*sets.manifold), points_of(invariant_manifold(map, m)));
+  EXPECT_FALSE(points_of(*sets.manifold).empty());
+}
+
+TEST(DiscontinuitySets, TheFamilyTracksOnlyWhatIsAsked) {
+  const impact_map<double> map(parameters<double>(2.0, 0.8));
+  discontinuity_request request;
+  request.forward = 1;
+  const discontinuity_family<double> sets = discontinuity_sets(map, request, 1, [](std::int64_t, std::int64_t) {});
+  EXPECT_TRUE(sets.backward.empty());
+  EXPECT_EQ(sets.forward.size(), 1U);
+  EXPECT_FALSE(sets.manifold.has_value());
+  request.backward = -1;
+  EXPECT_THROW(discontinuity_sets(map, request, 1, [](std::int64_t, std::int64_t) {}), error);
 }
 
 }  // namespace

@@ -71,5 +71,60 @@ TEST(Iterate, ObserverCanStopTheOrbit) {
   EXPECT_EQ(end.steps, 7);
 }
 
+TEST(Iterate, ReducedStepsShowTheMapsFrame) {
+  // From an absolute phase 5.25: each step as the map computed it on the reduced phase, and its
+  // absolute end the same number the plain observer sees.
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const impact_state<double> start{5.25, 1.0};
+  std::vector<impact_state<double>> plain;
+  iterate_periodic<double>(forward_map<double>{map}, start, 40,
+                           [&](std::int64_t, const step_result<double>& r) { plain.push_back(r.state); });
+  std::vector<reduced_step<double>> steps;
+  const orbit_end<double> end = iterate_periodic<double>(forward_map<double>{map}, start, 40,
+                                                         [&](const reduced_step<double>& s) { steps.push_back(s); });
+  ASSERT_EQ(steps.size(), plain.size());
+  EXPECT_EQ(end.state, plain.back());
+  double previous = start.tau;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const reduced_step<double>& s = steps[i];
+    EXPECT_EQ(s.n, static_cast<std::int64_t>(i) + 1);
+    EXPECT_GE(s.from.tau, 0.0);
+    EXPECT_LT(s.from.tau, 1.0);
+    EXPECT_EQ(s.periods, std::floor(previous)) << i;
+    EXPECT_EQ(s.absolute(s.from.tau), previous) << i;
+    const step_result<double> own = map.forward(s.from);  // the map's own result, unreduced
+    EXPECT_EQ(s.result.state, own.state) << i;
+    EXPECT_EQ(s.result.flight_time, own.flight_time) << i;
+    EXPECT_EQ(s.absolute(s.result.state.tau), plain[i].tau) << i;
+    EXPECT_EQ(s.result.state.w, plain[i].w) << i;
+    previous = plain[i].tau;
+  }
+}
+
+TEST(Iterate, ReducedStepsSeeTheStepThatEndsTheOrbit) {
+  // kappa < 1: from rest the ball never lifts off; the plain observer sees no step, the reduced one
+  // sees the rest that ended the orbit (the motion in time draws it as contact up to its end).
+  const impact_map<double> map(parameters<double>(0.5, 0.8));
+  int plain = 0;
+  iterate_periodic<double>(forward_map<double>{map}, {2.3, 0.0}, 10,
+                           [&](std::int64_t, const step_result<double>&) { ++plain; });
+  EXPECT_EQ(plain, 0);
+  std::vector<reduced_step<double>> steps;
+  const orbit_end<double> end = iterate_periodic<double>(forward_map<double>{map}, {2.3, 0.0}, 10,
+                                                         [&](const reduced_step<double>& s) { steps.push_back(s); });
+  ASSERT_EQ(steps.size(), 1U);
+  EXPECT_EQ(steps[0].result.what, event::rest);
+  EXPECT_EQ(steps[0].periods, 2.0);
+  EXPECT_EQ(end.steps, 0);
+  EXPECT_EQ(end.last, event::rest);
+}
+
+TEST(Iterate, AReducedStepObserverCanStopTheOrbit) {
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const orbit_end<double> end = iterate_periodic<double>(forward_map<double>{map}, {0.0, 1.0}, 100,
+                                                         [](const reduced_step<double>& s) { return s.n < 7; });
+  EXPECT_EQ(end.steps, 7);
+}
+
 }  // namespace
 }  // namespace chatter

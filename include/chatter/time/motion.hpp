@@ -9,10 +9,12 @@
 // iterates P under an accumulation policy.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "chatter/accumulation.hpp"
 #include "chatter/impact_map.hpp"
+#include "chatter/iterate.hpp"
 #include "chatter/model/departure.hpp"
 #include "chatter/model/flight.hpp"
 #include "chatter/roots/first_landing.hpp"
@@ -128,15 +130,10 @@ landing<Real> first_landing_from_gap(const impact_map<Real>& map, const Real& t,
 template <real_number Real, class Observer>
 simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z, const Real& t0, const Real& gap0,
                                         const Real& w0, const Real& t_end, Observer&& observer) {
-  using std::floor;
   const impact_map<Real>& map = z.map();
   const Real zero(0);
   simulation_counts<Real> counts;
   impact_state<Real> x{t0, w0};
-  // The map runs on the reduced phase, the whole periods counted apart (as in
-  // iterate_periodic): every lift-off from (tau_D, 0) then starts the same flight.
-  Real periods(0);
-  auto at = [&](const Real& phase) { return Real(periods + phase); };
   if (gap0 > zero) {
     const landing<Real> l = first_landing_from_gap(map, t0, gap0, w0);
     m.add({t0, t0 + l.s, false, gap0, w0});
@@ -148,22 +145,20 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
     x = {t0, Real(-map.params().r() * w0)};  // an impact at t0
     ++counts.impacts;
   }
-  {
-    const Real whole = floor(x.tau);
-    periods += whole;
-    x.tau -= whole;
-  }
-  while (at(x.tau) < t_end) {
-    step_result<Real> s = z(x);
-    const Real start = at(x.tau);
-    const Real end = at(s.state.tau);
+  if (!(x.tau < t_end)) return counts;
+  // The orbit on the reduced phase (iterate_periodic): every lift-off from (tau_D, 0) starts the
+  // same flight. The segments' times are formed in the map's frame, periods + phase.
+  iterate_periodic<Real>(z, x, std::numeric_limits<std::int64_t>::max(), [&](const reduced_step<Real>& step) {
+    step_result<Real> s = step.result;
+    const Real start = step.absolute(step.from.tau);
+    const Real end = step.absolute(s.state.tau);
     switch (s.what) {
       case event::flight:
       case event::grazing:
-        m.add({start, end, false, zero, x.w});
+        m.add({start, end, false, zero, step.from.w});
         break;
       case event::stick: {
-        const Real lift = at(s.state.tau - s.flight_time);
+        const Real lift = step.absolute(s.state.tau - s.flight_time);
         m.add({start, lift, true, zero, zero});
         m.add({lift, end, false, zero, zero});
         break;
@@ -183,20 +178,16 @@ simulation_counts<Real> simulate_events(motion<Real>& m, const zeno_map<Real>& z
     const bool open_ended = s.what == event::rest || s.what == event::escape || s.what == event::undecided;
     if (!open_ended && !(end <= t_end)) {
       if (s.what == event::stick) ++counts.contact_phases;  // it began inside the run
-      break;
+      return false;
     }
     counts.impacts += s.what == event::flight || s.what == event::grazing || s.what == event::stick;
     counts.contact_phases += s.what == event::stick || s.what == event::rest;
     counts.accumulations += s.what == event::accumulation || s.what == event::stuck;
     counts.last = s.what;
-    const impact_state<Real> from{start, x.w};
-    const Real whole = floor(s.state.tau);
-    x = {s.state.tau - whole, s.state.w};
-    periods += whole;
     s.state.tau = end;
-    observer(from, s);
-    if (s.what == event::rest || s.what == event::escape || s.what == event::undecided || s.what == event::stuck) break;
-  }
+    observer(impact_state<Real>{start, step.from.w}, s);
+    return end < t_end;
+  });
   return counts;
 }
 
