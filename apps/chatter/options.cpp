@@ -6,21 +6,6 @@ namespace chatter::cli {
 
 namespace {
 
-// The rule of every whole-number option: digits, an optional '-', no leading zeros.
-std::string whole_number_error(const std::string& text, std::int64_t lo, std::int64_t hi) {
-  const std::string rule =
-      "'" + text + "' is not a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
-  const std::string_view digits = !text.empty() && text[0] == '-' ? std::string_view(text).substr(1) : text;
-  if (digits.empty() || (digits.size() > 1 && digits[0] == '0')) return rule;
-  for (char c : digits) {
-    if (c < '0' || c > '9') return rule;
-  }
-  std::int64_t x = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-  if (ec != std::errc() || end != text.data() + text.size() || x < lo || x > hi) return rule;
-  return {};
-}
-
 CLI::Validator whole_number(std::int64_t lo, std::int64_t hi) {
   return {[lo, hi](std::string& text) { return whole_number_error(text, lo, hi); },
           "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]"};
@@ -30,12 +15,6 @@ const CLI::Validator not_empty{
     [](std::string& text) { return text.empty() ? std::string("an empty value") : std::string(); }, ""};
 
 }  // namespace
-
-std::int64_t parse_whole(std::string_view option, const std::string& text, std::int64_t lo, std::int64_t hi) {
-  const std::string why = whole_number_error(text, lo, hi);
-  if (!why.empty()) throw error(std::string(option) + ": " + why);
-  return std::stoll(text);
-}
 
 CLI::Option* add_count(CLI::App& app, const std::string& name, std::int64_t& value, std::int64_t lo, std::int64_t hi,
                        const std::string& help) {
@@ -100,7 +79,7 @@ CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what) {
 }
 
 namespace {
-const std::vector<std::string> zeno_names{"resolve", "stall", "underflow"};
+const std::vector<std::string> zeno_names(std::begin(zeno_policy_names), std::end(zeno_policy_names));
 }  // namespace
 
 CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help) {
@@ -126,11 +105,7 @@ CLI::Option* add_zeno_list(CLI::App& app, std::string& value, const std::string&
       ->capture_default_str();
 }
 
-zeno_policy zeno_policy_named(std::string_view name) {
-  if (name == "stall") return zeno_policy::stall;
-  if (name == "underflow") return zeno_policy::underflow;
-  return zeno_policy::resolve;
-}
+zeno_policy zeno_policy_named(std::string_view name) { return parse_zeno_policy("--zeno", name); }
 
 CLI::Option* add_output(CLI::App& app, const std::string& name, std::string& value, const std::string& help) {
   return add_text(app, name, value, help);
@@ -158,52 +133,6 @@ CLI::Option* add_max_digits(CLI::App& app, int& value) {
 
 void reject_if_given(const CLI::App& app, const std::string& option, bool unused, const std::string& why) {
   if (unused && app.count(option) > 0) throw error(option + ": " + why);
-}
-
-precision_choice parse_precision(std::string_view option, std::string_view text, precision_forms forms) {
-  for (const precision_kind& k : fixed_precisions) {
-    if (text == k.name) return {k.name, text == "mpfr50" ? 50U : 0U, k.bits};
-  }
-  if (forms.proven && text == "auto") return {"auto", 0, 0};
-  const std::string t(text);
-  if (forms.mpfr_digits && text.substr(0, 5) == "mpfr:") {
-    const std::string digits(text.substr(5));
-    if (!whole_number_error(digits, mpfr_digits_min, mpfr_digits_max).empty()) {
-      throw error(std::string(option) + " '" + t + "': mpfr:D needs a whole number of digits D from " +
-                  std::to_string(mpfr_digits_min) + " to " + std::to_string(mpfr_digits_max));
-    }
-    const auto d = static_cast<unsigned>(std::stoul(digits));
-    return {"mpfr", d, static_cast<int>(boost::multiprecision::detail::digits10_2_2(d))};
-  }
-  throw error(std::string(option) + " '" + t + "' is not one of " + precision_help(forms));
-}
-
-precision_choice as_runtime_mpfr(precision_choice p) {
-  if (p.name == "mpfr50") p.name = "mpfr";
-  return p;
-}
-
-std::string precision_help(precision_forms forms) {
-  std::string list;
-  for (const precision_kind& k : fixed_precisions) list += std::string(list.empty() ? "" : ", ") + k.name;
-  if (forms.mpfr_digits) list += ", mpfr:D";
-  if (forms.proven) list += ", auto";
-  return list;
-}
-
-std::pair<precision_choice, precision_choice> parse_precision_pair(std::string_view option, std::string_view text) {
-  const std::string name(option);
-  const std::string t(text);
-  const auto comma = text.find(',');
-  if (comma == std::string_view::npos) {
-    throw error(name + " '" + t + "': give two precisions LOW,HIGH, for example double,quad, or auto");
-  }
-  const precision_choice low = parse_precision(option, text.substr(0, comma), {});
-  precision_choice high = parse_precision(option, text.substr(comma + 1), {.mpfr_digits = true});
-  high = as_runtime_mpfr(high);
-  if (low.name == "mpfr50") throw error(name + " '" + t + "': LOW must be double, long-double or quad");
-  if (high.bits <= low.bits) throw error(name + " '" + t + "': HIGH must have more bits than LOW");
-  return {low, high};
 }
 
 CLI::Option* add_precision(CLI::App& app, std::string& value, precision_forms forms) {

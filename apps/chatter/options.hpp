@@ -13,7 +13,9 @@
 
 #include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/chatter.hpp"
+#include "chatter/io/argument_text.hpp"
 #include "chatter/io/grid_text.hpp"
+#include "chatter/io/precision_text.hpp"
 
 namespace chatter::cli {
 
@@ -73,80 +75,12 @@ void reject_if_given(const CLI::App& app, const std::string& option, bool unused
 
 // ---------------------------------------------------------------- precisions
 
-// The real types by name; bits from std::numeric_limits. mpfr:D (D decimal digits) and auto
-// (balls, proven) are further forms a subcommand may allow.
-struct precision_kind {
-  const char* name;
-  int bits;
-};
-inline const precision_kind fixed_precisions[] = {
-    {"double", std::numeric_limits<double>::digits},
-    {"long-double", std::numeric_limits<long double>::digits},
-    {"quad", std::numeric_limits<quad>::digits},
-    {"mpfr50", std::numeric_limits<mpfr50>::digits},
-};
-inline constexpr unsigned mpfr_digits_min = 20;
-inline constexpr unsigned mpfr_digits_max = 100000;
-
-struct precision_forms {
-  bool mpfr_digits = false;  // mpfr:D
-  bool proven = false;       // auto
-};
-
-// A precision named on the command line.
-struct precision_choice {
-  std::string name;       // a fixed_precisions name, "mpfr" (mpfr:D) or "auto"
-  unsigned digits10 = 0;  // mpfr:D: D; mpfr50: 50
-  int bits = 0;           // significand bits (0 for auto)
-  bool proven() const { return name == "auto"; }
-};
-
-precision_choice parse_precision(std::string_view option, std::string_view text, precision_forms forms);
-
-// mpfr50 as mpfr:50, for the subcommands that run MPFR with its digits set at run time only.
-precision_choice as_runtime_mpfr(precision_choice p);
-std::string precision_help(precision_forms forms);
-
-// LOW,HIGH of a comparison: LOW double, long-double or quad; HIGH with more bits (mpfr:D allowed).
-std::pair<precision_choice, precision_choice> parse_precision_pair(std::string_view option, std::string_view text);
+// The names of the real types, parse_precision and with_precision: io/precision_text.hpp.
 CLI::Option* add_precision(CLI::App& app, std::string& value, precision_forms forms = {});
-
-// Calls f.template operator()<Real>() with the type of the choice; mpfr:D only where the
-// subcommand allows it (Dynamic), as mpfr_dynamic whose digits the caller sets.
-template <bool Dynamic = false, class F>
-decltype(auto) with_precision(const precision_choice& p, F&& f) {
-  if (p.name == "double") return f.template operator()<double>();
-  if (p.name == "long-double") return f.template operator()<long double>();
-  if (p.name == "quad") return f.template operator()<quad>();
-  if constexpr (Dynamic) {
-    if (p.name == "mpfr") return f.template operator()<mpfr_dynamic>();
-  }
-  if (p.name == "mpfr50") return f.template operator()<mpfr50>();
-  throw std::logic_error("with_precision: '" + p.name + "' was not checked by parse_precision");
-}
 
 // ---------------------------------------------------------------- reading values
 
-// A whole number in a text (a field of an option such as --orbit P:M), by the rule of add_count.
-std::int64_t parse_whole(std::string_view option, const std::string& text, std::int64_t lo, std::int64_t hi);
-
-// parse_real with the option's name in the message: "--kappa: 'x' is not ...".
-template <real_number Real>
-Real parse_option(std::string_view option, std::string_view text) {
-  try {
-    return parse_real<Real>(text);
-  } catch (const error& e) {
-    throw error(std::string(option) + ": " + e.what());
-  }
-}
-
-// A value that must satisfy a rule, "--name 'text': rule" otherwise.
-template <real_number Real, class Rule>
-Real parse_checked(std::string_view option, const std::string& text, Rule&& valid, std::string_view rule) {
-  const Real x = parse_option<Real>(option, text);
-  if (!valid(x)) throw error(std::string(option) + " '" + text + "': " + std::string(rule));
-  return x;
-}
+// parse_whole, parse_option, parse_checked, parse_velocity: io/argument_text.hpp.
 
 template <real_number Real>
 Real parse_kappa(const std::string& text) {
@@ -161,13 +95,6 @@ Real parse_r(const std::string& text) {
 template <real_number Real>
 parameters<Real> parse_parameters(const std::string& kappa_text, const std::string& r_text) {
   return parameters<Real>(parse_kappa<Real>(kappa_text), parse_r<Real>(r_text));
-}
-
-// A velocity: finite and >= 0 as typed (is_negative_decimal).
-template <real_number Real>
-Real parse_velocity(std::string_view option, const std::string& text) {
-  return parse_checked<Real>(
-      option, text, [&](const Real& w) { return !(w < Real(0)) && !is_negative_decimal(text); }, "w must be >= 0");
 }
 
 // One value, or with a ':' a grid A:B:N (N at most max_points), both ends checked by `valid`.

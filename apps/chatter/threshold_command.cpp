@@ -44,23 +44,6 @@ void setup_threshold(CLI::App& app, threshold_options& o) {
 
 namespace {
 
-// The significant digits below and above share, and that prefix (a correct truncation).
-std::pair<std::string, int> common_prefix(const std::string& a, const std::string& b) {
-  std::size_t n = 0;
-  while (n < a.size() && n < b.size() && a[n] == b[n] && a[n] != 'e') ++n;
-  std::string prefix = a.substr(0, n);
-  int digits = 0;
-  bool leading = true;
-  for (char c : prefix) {
-    if (c < '0' || c > '9') continue;
-    if (leading && c == '0') continue;
-    leading = false;
-    ++digits;
-  }
-  while (!prefix.empty() && prefix.back() == '.') prefix.pop_back();
-  return {prefix, digits};
-}
-
 // The sweep's error at one point r of the --r grid, naming the option's text and the point.
 template <class F>
 auto naming_r(const std::string& text, std::int64_t points, F&& r_at, auto&& sweep) {
@@ -77,14 +60,7 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
   const linear_grid<Real> grid =
       parse_value_or_grid<Real>("--r", o.r, parameters<Real>::valid_r, parameters<Real>::r_rule, max_decimal_grid);
   if (!o.plot.empty() && grid.n < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
-  // Bits to bisect to: what the type supports (all but 8 bits), or the digits asked for
-  // (3.33 bits per digit and a few more), never more than the type supports.
-  const int supported = precision_bits<Real>() - 8;
-  const int bits = o.digits > 0 ? static_cast<int>(std::ceil(o.digits * 3.3219280948873623)) + 4 : supported;
-  if (bits > supported) {
-    throw error(fmt::format("--digits {}: {} supports about {} significant digits here", o.digits, o.precision,
-                            static_cast<int>(supported / 3.3219280948873623)));
-  }
+  const int bits = threshold_bits<Real>("--digits", o.digits, o.precision);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("threshold");
@@ -93,7 +69,7 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       o.r, grid.n, [&](std::int64_t i) { return static_cast<double>(grid[i]); },
       [&] {
         return kappa_hat_sweep<Real>(
-            grid, bits, digits10, thread_count(o.threads),
+            grid.points(), bits, digits10, thread_count(o.threads),
             [&](std::int64_t done, std::int64_t total) { bar.update(done, total); },
             [&](double f) { bar.update_fraction(f); });
       });
@@ -103,7 +79,7 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
   for (std::int64_t i = 0; i < grid.n; ++i) {
     const threshold_bracket<Real>& b = brackets[static_cast<std::size_t>(i)];
     const std::string below = format_real(b.below), above = format_real(b.above);
-    const auto [prefix, digits] = common_prefix(below, above);
+    const auto [prefix, digits] = common_decimal_prefix(below, above);
     text += fmt::format("{},{},{},{},{},{}\n", format_real(grid[i]), prefix, digits, below, above, b.evaluations);
     rs.push_back(static_cast<double>(grid[i]));
     ks.push_back(static_cast<double>(b.estimate()));
@@ -151,7 +127,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
     const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
     // below and above are exact points: enough digits to show where they part and one more.
     const std::string below = midpoint_text(t.below, digits + 6), above = midpoint_text(t.above, digits + 6);
-    const auto [prefix, shared] = common_prefix(below, above);
+    const auto [prefix, shared] = common_decimal_prefix(below, above);
     const std::string r = grid[i].count == 1 ? grid[i].first : midpoint_text(grid[i].enclose(), 17);
     text += fmt::format("{},{},{},{},{},{},{}\n", r, prefix, shared, below, above, t.evaluations, t.proven ? 1 : 0);
     rs.push_back(grid[i].estimate());

@@ -204,4 +204,19 @@ std::string format_real<mpfr_dynamic>(const mpfr_dynamic& x) {
   return format_mpfr(x);
 }
 
+decimal_prefix common_decimal_prefix(const std::string& a, const std::string& b) {
+  std::size_t n = 0;
+  while (n < a.size() && n < b.size() && a[n] == b[n] && a[n] != 'e') ++n;
+  decimal_prefix out{a.substr(0, n), 0};
+  bool leading = true;
+  for (char c : out.text) {
+    if (c < '0' || c > '9') continue;
+    if (leading && c == '0') continue;
+    leading = false;
+    ++out.digits;
+  }
+  while (!out.text.empty() && out.text.back() == '.') out.text.pop_back();
+  return out;
+}
+
 }  // namespace chatter

@@ -128,7 +128,7 @@ TEST(Threshold, ReportsTheBisectionsProgress) {
 }
 
 TEST(Threshold, TheSweepGivesEachROneByOnesBracket) {
-  const linear_grid<double> r{0.5, 0.9, 3};
+  const std::vector<double> r{0.5, 0.7, 0.9};
   std::vector<std::int64_t> done;
   const std::vector<threshold_bracket<double>> sweep =
       kappa_hat_sweep<double>(r, 40, 17, 2, [&](std::int64_t d, std::int64_t total) {
@@ -137,16 +137,16 @@ TEST(Threshold, TheSweepGivesEachROneByOnesBracket) {
       });
   ASSERT_EQ(sweep.size(), 3U);
   EXPECT_EQ(done, (std::vector<std::int64_t>{1, 2, 3}));
-  for (std::int64_t i = 0; i < r.n; ++i) {
+  for (std::size_t i = 0; i < r.size(); ++i) {
     const threshold_bracket<double> one = kappa_hat<double>(r[i], 40);
-    EXPECT_EQ(sweep[static_cast<std::size_t>(i)].below, one.below) << i;
-    EXPECT_EQ(sweep[static_cast<std::size_t>(i)].above, one.above) << i;
-    EXPECT_EQ(sweep[static_cast<std::size_t>(i)].evaluations, one.evaluations) << i;
+    EXPECT_EQ(sweep[i].below, one.below) << i;
+    EXPECT_EQ(sweep[i].above, one.above) << i;
+    EXPECT_EQ(sweep[i].evaluations, one.evaluations) << i;
   }
 }
 
 TEST(Threshold, TheSweepSaysWhichRFailed) {
-  const linear_grid<double> r{0.8, 0.9999999999999999, 2};
+  const std::vector<double> r{0.8, 0.9999999999999999};
   try {
     kappa_hat_sweep<double>(r, 20, 17, 1, [](std::int64_t, std::int64_t) {});
     FAIL() << "no error";
@@ -177,6 +177,17 @@ TEST(Threshold, AnUndecidedKappaStopsTheBisectionWithTheLastProvenBracket) {
   EXPECT_TRUE(certainly_greater(b.above, ref));
   EXPECT_EQ(detachment_side(b.below, ball::from_decimal("0.8")), threshold_side::below);
   EXPECT_EQ(detachment_side(b.above, ball::from_decimal("0.8")), threshold_side::above);
+}
+
+TEST(Threshold, BitsForDigitsStayWithinWhatTheTypeSupports) {
+  EXPECT_EQ(threshold_bits<double>("--digits", 0, "double"), 45);
+  EXPECT_EQ(threshold_bits<double>("--digits", 10, "double"), 38);
+  try {
+    threshold_bits<double>("--digits", 30, "double");
+    FAIL();
+  } catch (const error& e) {
+    EXPECT_EQ(std::string(e.what()), "--digits 30: double supports about 13 significant digits here");
+  }
 }
 
 TEST(Threshold, AnUndecidedKappaIsNamed) {

@@ -85,5 +85,15 @@ TEST(RealText, MinusZeroKeepsItsSignInEveryPrecision) {
   EXPECT_EQ(format_real(parse_real<mpfr50>("0")), "0");
 }
 
+TEST(RealText, CommonPrefixIsATruncationWithItsDigits) {
+  const decimal_prefix p = common_decimal_prefix("1.2234689941404407", "1.2234689941404409");
+  EXPECT_EQ(p.text, "1.223468994140440");
+  EXPECT_EQ(p.digits, 16);
+  EXPECT_EQ(common_decimal_prefix("0.00123", "0.00129").digits, 2);  // leading zeros do not count
+  EXPECT_EQ(common_decimal_prefix("1.5", "2.5").text, "");
+  EXPECT_EQ(common_decimal_prefix("1.5", "1.7").text, "1");    // no dangling point
+  EXPECT_EQ(common_decimal_prefix("1e-5", "1e-6").text, "1");  // never into the exponent
+}
+
 }  // namespace
 }  // namespace chatter

@@ -1,6 +1,8 @@
 #include "chatter/sweep/grid.hpp"
 
+#include <cstdint>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -34,6 +36,13 @@ TEST(Uniform01, IsInTheUnitIntervalAndDependsOnEveryIndex) {
       }
   EXPECT_EQ(seen.size(), 64U);
   EXPECT_NE(uniform01(7, 0, 0, 0), uniform01(8, 0, 0, 0));
+}
+
+TEST(LinearGrid, PointsAreTheIndexedValues) {
+  const linear_grid<double> g{0.5, 0.95, 4};
+  const std::vector<double> p = g.points();
+  ASSERT_EQ(p.size(), 4U);
+  for (std::int64_t i = 0; i < g.n; ++i) EXPECT_EQ(p[static_cast<std::size_t>(i)], g[i]);
 }
 
 }  // namespace

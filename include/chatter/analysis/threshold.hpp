@@ -34,7 +34,6 @@
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/roots/bisection.hpp"
-#include "chatter/sweep/grid.hpp"
 #include "chatter/sweep/parallel.hpp"
 
 namespace chatter {
@@ -179,27 +178,43 @@ threshold_bracket<Real> kappa_hat(const Real& r, int bits = 0, threshold_scan<Re
   return refine_kappa_hat(r, threshold_bracket<Real>{lo, hi, evaluations}, bits, progress);
 }
 
-// kappa_hat over a grid of r on `threads` threads, brackets by grid index (bit-identical for any
-// thread count); progress(done, total) after each r, and for a single r within_one(fraction) as
-// its bisection goes. digits10 sets a run-time precision (mpfr_dynamic) in every worker thread.
+// Bits to bisect to for `digits` significant digits (3.33 bits per digit and a few more), or with
+// digits = 0 all the type supports (its bits - 8). Throws chatter::error ("NAME D: PRECISION
+// supports about N significant digits here") where the type supports fewer.
+template <real_number Real>
+int threshold_bits(std::string_view name, int digits, std::string_view precision_name) {
+  const int supported = precision_bits<Real>() - 8;
+  const int bits = digits > 0 ? static_cast<int>(std::ceil(digits * 3.3219280948873623)) + 4 : supported;
+  if (bits > supported) {
+    throw error(std::string(name) + " " + std::to_string(digits) + ": " + std::string(precision_name) +
+                " supports about " + std::to_string(static_cast<int>(supported / 3.3219280948873623)) +
+                " significant digits here");
+  }
+  return bits;
+}
+
+// kappa_hat at each r on `threads` threads, brackets by index (bit-identical for any thread
+// count); progress(done, total) after each r, and for a single r within_one(fraction) as its
+// bisection goes. digits10 sets a run-time precision (mpfr_dynamic) in every worker thread.
 // A chatter::error of one r is rethrown as item_error with that r's index.
 template <real_number Real, class Progress>
-std::vector<threshold_bracket<Real>> kappa_hat_sweep(const linear_grid<Real>& r, int bits, unsigned digits10,
+std::vector<threshold_bracket<Real>> kappa_hat_sweep(const std::vector<Real>& r, int bits, unsigned digits10,
                                                      unsigned threads, Progress&& progress,
                                                      const std::function<void(double)>& within_one = {}) {
-  std::vector<threshold_bracket<Real>> brackets(static_cast<std::size_t>(r.n), {Real(0), Real(0)});
+  const auto n = static_cast<std::int64_t>(r.size());
+  std::vector<threshold_bracket<Real>> brackets(r.size(), {Real(0), Real(0)});
   parallel_for(
-      r.n, r.n > 1 ? threads : 1U,
+      n, n > 1 ? threads : 1U,
       [&](std::int64_t i) {
         const precision_scope<Real> worker(digits10);
         try {
-          brackets[static_cast<std::size_t>(i)] =
-              kappa_hat<Real>(r[i], bits, {}, r.n == 1 ? within_one : std::function<void(double)>());
+          brackets[static_cast<std::size_t>(i)] = kappa_hat<Real>(r[static_cast<std::size_t>(i)], bits, {},
+                                                                  n == 1 ? within_one : std::function<void(double)>());
         } catch (const error& e) {
           throw item_error(i, e.what());
         }
       },
-      [&](std::int64_t done) { progress(done, r.n); });
+      [&](std::int64_t done) { progress(done, n); });
   return brackets;
 }
 

@@ -27,4 +27,12 @@ bool is_decimal_syntax(std::string_view text);
 // although double rounds it to -0 (and quad '-1e-5000').
 bool is_negative_decimal(std::string_view text);
 
+// The leading part two decimals share (a correct truncation of every number between them, in the
+// same notation) and its significant digits: ("1.2234", 5) for 1.22346 and 1.22347.
+struct decimal_prefix {
+  std::string text;
+  int digits = 0;
+};
+decimal_prefix common_decimal_prefix(const std::string& a, const std::string& b);
+
 }  // namespace chatter

@@ -309,6 +309,10 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
               return bracketed_newton(evaluate, a, b, guess, is_enclosure_v<Real> ? tolerance<Real>() : tol);
             }();
             evaluations += minimum.evaluations;
+            // (On enclosures a minimum not separated from zero is undecided below, converged or not.)
+            if (!is_enclosure_v<Real> && !minimum.stopped && !minimum.converged()) {
+              throw error("internal: the search for the gap's minimum spent its evaluations without converging");
+            }
             if (crosses) {
               // Near the minimum xi is a parabola: start Newton at its left root, not at
               // a, from where Newton creeps linearly towards a near-double root.

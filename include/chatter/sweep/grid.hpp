@@ -1,6 +1,7 @@
 #pragma once
 // Parameter grids and reproducible per-point randomness.
 #include <cstdint>
+#include <vector>
 
 #include "chatter/real.hpp"
 
@@ -16,6 +17,12 @@ struct linear_grid {
   Real operator[](std::int64_t i) const {
     if (n == 1) return first;
     return first + (last - first) * Real(i) / Real(n - 1);
+  }
+  std::vector<Real> points() const {
+    std::vector<Real> out;
+    out.reserve(static_cast<std::size_t>(n));
+    for (std::int64_t i = 0; i < n; ++i) out.push_back((*this)[i]);
+    return out;
   }
 };
 
