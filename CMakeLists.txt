@@ -13,6 +13,8 @@ option(CHATTER_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything that links chatter (the
 # `sanitize` preset); any undefined behaviour ends the program, so a test that meets it fails.
 option(CHATTER_SANITIZE "Build with ASan and UBSan" OFF)
+# The Python module (python/): built where pybind11 and an interpreter with numpy are found.
+option(CHATTER_PYTHON "Build the Python module chatter (pybind11)" ${chatter_top_level})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -65,6 +67,8 @@ add_library(chatter
   src/analysis/proven_return_number.cpp
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
+  src/io/argument_text.cpp
+  src/io/precision_text.cpp
   src/io/real_text.cpp
   src/io/state_text.cpp
   src/sweep/thread_caches.cpp)
@@ -73,6 +77,12 @@ target_include_directories(chatter PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(chatter PUBLIC cxx_std_20)
+# The Python module is a shared object that links the library in: position-independent code,
+# without the interposition that would keep the compiler from inlining across the library.
+if(CHATTER_PYTHON)
+  set_target_properties(chatter PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(chatter PRIVATE -fno-semantic-interposition)
+endif()
 target_link_libraries(chatter PUBLIC Boost::headers Arb::Arb MPFR::MPFR Quadmath::Quadmath chatter_sanitizers PRIVATE fmt::fmt $<BUILD_INTERFACE:chatter_warnings>)
 
 if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
@@ -101,6 +111,9 @@ if(CHATTER_CHECK_HEADERS)
 endif()
 if(CHATTER_BUILD_APPS)
   add_subdirectory(apps/chatter)
+endif()
+if(CHATTER_PYTHON)
+  add_subdirectory(python)
 endif()
 # The API reference (target docs) when Doxygen is found; before the tests, which build it.
 if(PROJECT_IS_TOP_LEVEL)

@@ -38,3 +38,15 @@ add_subdirectory(siconos)
 add_test(NAME style.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(style.format PROPERTIES LABELS style)
 add_subdirectory(docs)
+# The Python module (python/), one ctest case per test file, against the CLI.
+if(TARGET chatter_python)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    get_filename_component(name ${file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" name ${name})
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CHATTER_CLI=$<TARGET_FILE:chatter_cli>")
+  endforeach()
+endif()

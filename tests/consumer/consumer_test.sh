@@ -21,3 +21,13 @@ case "$out" in
   "1.8 0.25 0.5 0.75") echo "consumer found chatter::hdf5 and read back its diagram: $out" ;;
   *) echo "unexpected output of the hdf5 consumer: $out"; exit 1 ;;
 esac
+# The Python package, where it was built, from the prefix's site-packages.
+package=$(find "$tmp/prefix" -path '*-packages/chatter/__init__.py' | head -n 1)
+if [ -n "$package" ]; then
+  out=$(PYTHONPATH=$(dirname "$(dirname "$package")") /usr/bin/python3 -c \
+        'import chatter; print(repr(chatter.ImpactMap(1.1, 0.8).forward(0.0, 1.0).tau))')
+  case "$out" in
+    0.596587494772237*) echo "the installed Python package computed P(0, 1) = $out" ;;
+    *) echo "unexpected output of the installed Python package: $out"; exit 1 ;;
+  esac
+fi

@@ -1,0 +1,98 @@
+#pragma once
+// Arguments that are scalars or arrays, broadcast together and read into the real type, and
+// results written back as numpy arrays of their shape (float64 for double, object arrays of
+// mpmath.mpf beyond it) or as scalars where every input was one.
+#include <algorithm>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "convert.hpp"
+
+namespace chatter::python {
+
+namespace py = pybind11;
+
+template <real_number Real>
+struct batch {
+  std::vector<std::vector<Real>> values;  // one flat list per argument, all of the same length
+  std::vector<py::ssize_t> shape;         // of the broadcast arguments
+  bool scalar = true;                     // every argument was a scalar
+  std::size_t size() const { return values.empty() ? 0 : values.front().size(); }
+};
+
+// The arguments (name, value) as numpy sees them, their shape broadcast, and each element as Real.
+// Errors: "NAME: ..." for an element that is not a real number, "A, B: shapes (..) and (..) do
+// not broadcast" for shapes that do not fit.
+template <real_number Real>
+batch<Real> read_batch(const std::vector<std::pair<std::string_view, py::handle>>& arguments);
+
+// The name of element i of an argument in messages: "w" for a scalar, "w[3]" (flat index) else.
+std::string element_name(std::string_view name, bool scalar, std::size_t i);
+
+// A result column: shape `shape` (none: a scalar) of float64 or of mpmath.mpf.
+template <real_number Real>
+py::object real_column(const std::vector<Real>& values, const std::vector<py::ssize_t>& shape, bool scalar);
+
+// ------------------------------------------------------------------ implementation
+
+namespace detail {
+// numpy's view of one argument (an ndarray; object dtype for str and mixed values).
+py::array as_array(std::string_view name, py::handle value);
+std::vector<py::ssize_t> broadcast_shape(const std::vector<std::pair<std::string_view, py::array>>& arrays);
+bool is_scalar_argument(py::handle value);
+}  // namespace detail
+
+template <real_number Real>
+batch<Real> read_batch(const std::vector<std::pair<std::string_view, py::handle>>& arguments) {
+  batch<Real> out;
+  for (const auto& [name, value] : arguments) out.scalar = out.scalar && detail::is_scalar_argument(value);
+  if (out.scalar) {
+    for (const auto& [name, value] : arguments) out.values.push_back({real_argument<Real>(name, value)});
+    return out;
+  }
+  std::vector<std::pair<std::string_view, py::array>> arrays;
+  for (const auto& [name, value] : arguments) arrays.emplace_back(name, detail::as_array(name, value));
+  out.shape = detail::broadcast_shape(arrays);
+  const py::module_ np = py::module_::import("numpy");
+  for (const auto& [name, array] : arrays) {
+    const py::array flat = np.attr("ravel")(np.attr("broadcast_to")(array, py::tuple(py::cast(out.shape))));
+    std::vector<Real> v;
+    v.reserve(static_cast<std::size_t>(flat.size()));
+    const char kind = flat.dtype().kind();
+    if (std::is_same_v<Real, double> && (kind == 'f' || kind == 'i' || kind == 'u')) {
+      const py::array_t<double> d = np.attr("ascontiguousarray")(flat, "float64");
+      const double* p = d.data();
+      for (py::ssize_t i = 0; i < d.size(); ++i) v.push_back(Real(p[i]));
+    } else {
+      for (py::handle element : flat) v.push_back(real_argument<Real>(name, element));
+    }
+    out.values.push_back(std::move(v));
+  }
+  return out;
+}
+
+template <real_number Real>
+py::object real_column(const std::vector<Real>& values, const std::vector<py::ssize_t>& shape, bool scalar) {
+  if (scalar) return to_python(values.front());
+  if constexpr (std::is_same_v<Real, double>) {
+    py::array_t<double> a(shape);
+    std::copy(values.begin(), values.end(), a.mutable_data());
+    return a;
+  } else {
+    py::array a(py::dtype("O"), shape);
+    auto** cells = static_cast<PyObject**>(a.mutable_data());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      Py_XDECREF(cells[i]);
+      cells[i] = to_python(values[i]).release().ptr();
+    }
+    return a;
+  }
+}
+
+}  // namespace chatter::python

@@ -1,0 +1,16 @@
+#pragma once
+// The parts of the module, one function each (module.cpp calls them in order).
+#include <pybind11/pybind11.h>
+
+#include "chatter/io/precision_text.hpp"
+
+namespace chatter::python {
+
+void bind_map(pybind11::module_& m);
+void bind_orbit(pybind11::module_& m);
+void bind_threshold(pybind11::module_& m);
+
+// The precision keyword: the names of the CLI's --precision (forms: where mpfr:D and auto apply).
+precision_choice precision_argument(const pybind11::handle& value, precision_forms forms = {});
+
+}  // namespace chatter::python
