@@ -5,7 +5,8 @@ set -euo pipefail
 packages=(g++ cmake make bc libsiconos-kernel-dev libsiconos-numerics-dev libgtest-dev libbenchmark-dev libcli11-dev libboost-dev libfmt-dev libmpfr-dev libgmp-dev libcairo2-dev pkg-config fonts-dejavu-core libhdf5-dev libflint-arb-dev
           clang libfuzzer-14-dev  # scripts/fuzz.sh (libFuzzer targets in fuzz/)
           clang-format clang-tidy  # scripts/check-format.sh, scripts/check-tidy.sh
-          doxygen)                 # the API reference: target docs, test docs.doxygen
+          doxygen                  # the API reference: target docs, test docs.doxygen
+          pybind11-dev python3-dev python3-numpy python3-mpmath python3-pytest)  # the Python module (python/)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
