@@ -155,7 +155,7 @@ std::int64_t impacts_to_underflow(const Real& w, const Real& r) {
   return static_cast<std::int64_t>(static_cast<double>(n)) + 1;
 }
 
-// P iterated under an accumulation policy: a discrete_map.
+// P iterated under an accumulation policy: a zeno_dynamics (iterate.hpp).
 template <real_number Real>
 class zeno_map {
  public:
@@ -166,6 +166,8 @@ class zeno_map {
 
   const impact_map<Real>& map() const { return map_; }
   zeno_policy policy() const { return policy_; }
+  const parameters<Real>& params() const { return map_.params(); }
+  const phase_geometry<Real>& phases() const { return map_.phases(); }
 
   step_result<Real> operator()(const impact_state<Real>& x) const {
     const Real zero(0);

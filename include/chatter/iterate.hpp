@@ -1,12 +1,19 @@
 #pragma once
 // Iterating a discrete map: P^k, P^-k and orbits handed impact by impact to an
-// observer. Analyses and I/O consume the dynamics only through this interface.
+// observer. Analyses consume the dynamics only through these concepts: those that follow
+// orbits through chattering take a zeno_dynamics, so the caller chooses the accumulation
+// policy; those of P itself (its discontinuity sets, manifolds grown by P^-1, periodic orbits
+// and their Jacobians) take the impact_map, whose forward and backward steps are the pure map.
 #include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
+#include "chatter/accumulation.hpp"
 #include "chatter/impact_map.hpp"
+#include "chatter/model/parameters.hpp"
+#include "chatter/model/phase.hpp"
 #include "chatter/model/state.hpp"
 
 namespace chatter {
@@ -16,6 +23,20 @@ template <class Map, class Real>
 concept discrete_map = requires(const Map& m, const impact_state<Real>& x) {
   { m(x) } -> std::same_as<step_result<Real>>;
 };
+
+// P under an accumulation policy, with the model it iterates: the parameters and the phase
+// geometry (tau_D, whether the ball lifts off) that analyses need beside the steps. zeno_map is
+// one; a wrapper that forwards these is another.
+template <class Map, class Real>
+concept zeno_dynamics = discrete_map<Map, Real> && requires(const Map& m) {
+  { m.policy() } -> std::same_as<zeno_policy>;
+  { m.params() } -> std::same_as<const parameters<Real>&>;
+  { m.phases() } -> std::same_as<const phase_geometry<Real>&>;
+};
+
+// The real type of a map's parameters, for analyses that take no state to deduce it from.
+template <class Map>
+using map_real_t = std::remove_cvref_t<decltype(std::declval<const Map&>().params().r())>;
 
 template <real_number Real>
 struct forward_map {
