@@ -77,19 +77,20 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
                       o.kappa, o.levels > 0 ? o.levels : chattering_region_levels(map, Real(1) / 1000)));
     }
     const double tau_c = static_cast<double>(icr->tau_c);
+    const zeno_map<Real> exact(map, zeno_policy::resolve);  // the region is that of the exact motion
     std::string text;
     std::vector<int> grid;
     if (o.test) {
       text = "tau,w,border,dynamic,entry\n";
       for (const impact_state<Real>& x : states) {
-        const bool dynamic = chatters_before_detachment(map, x, 1000000).in_region();
-        const chattering_entry_result<Real> e = chattering_entry(map, x, 20);
+        const bool dynamic = chatters_before_detachment(exact, x, 1000000).in_region();
+        const chattering_entry_result<Real> e = chattering_entry(exact, x, 20);
         text += fmt::format("{},{},{},{},{}\n", format_real(x.tau), format_real(x.w), icr->contains(x) ? 1 : 0,
                             dynamic ? 1 : 0, entry_code(e));
       }
     } else if (o.preimages >= 0) {
       progress_bar bar("icr");
-      grid = entry_index_grid(map, tau_c, tau_c + 1, w_max, nx, ny, o.preimages, thread_count(o.threads),
+      grid = entry_index_grid(exact, tau_c, tau_c + 1, w_max, nx, ny, o.preimages, thread_count(o.threads),
                               [&](std::int64_t done, std::int64_t rows) { bar.update(done, rows); });
       text = "phase,w,entry\n";
       for (int j = 0; j < ny; ++j) {

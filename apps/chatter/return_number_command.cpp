@@ -145,12 +145,12 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
       grid.n == 1
           ? std::vector<return_number_result<Low>>{[&] {
               const precision_scope<High> scope(high_digits);
-              const return_number_result<Low> one =
-                  return_number<Low, High>(grid.first, r, o.max_impacts, [&](double f) { bar.update_fraction(f); });
+              const return_number_result<Low> one = return_number<Low, High>(
+                  grid.first, r, zeno_policy::resolve, o.max_impacts, [&](double f) { bar.update_fraction(f); });
               bar.update_fraction(1);
               return one;
             }()}
-          : return_number_sweep<Low, High>(grid, r, o.max_impacts, high_digits, threads,
+          : return_number_sweep<Low, High>(grid, r, zeno_policy::resolve, o.max_impacts, high_digits, threads,
                                            [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
 

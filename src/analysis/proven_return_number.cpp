@@ -33,9 +33,9 @@ proven_return proven_return_number_at(const decimal_parameter& kappa, const deci
   proven_return out;
   out.digits = digits;
   try {
-    const impact_map<ball> map{parameters<ball>(kappa.enclose(), r.enclose())};
+    const zeno_map<ball> exact{impact_map<ball>{parameters<ball>(kappa.enclose(), r.enclose())}, zeno_policy::resolve};
     const detachment_return<ball> d =
-        follow_detachment_orbit(map, max_return, [&](std::int64_t n, const impact_state<ball>&) {
+        follow_detachment_orbit(exact, max_return, [&](std::int64_t n, const impact_state<ball>&) {
           out.impacts = n;  // so that a decision thrown later still says how far the run got
           return true;
         });
@@ -70,8 +70,9 @@ int digits_for(double loss_per_impact, std::int64_t impacts) {
 }  // namespace
 
 int estimated_start_digits(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return) {
-  const impact_map<double> map{parameters<double>(kappa.estimate(), r.estimate())};
-  const detachment_return<double> d = follow_detachment_orbit(map, max_return);
+  const zeno_map<double> exact{impact_map<double>{parameters<double>(kappa.estimate(), r.estimate())},
+                               zeno_policy::resolve};
+  const detachment_return<double> d = follow_detachment_orbit(exact, max_return);
   if (d.status == return_status::returned) return digits_for(0.6, d.R);
   // No return in double: most likely none in truth either, and that run must go all the way.
   // Balls lose more digits per impact than the orbit's neighbours diverge (their radii add up

@@ -53,6 +53,7 @@ TEST(ChatteringRegion, TheShapeAgreesWithTheDynamics) {
   // the tracked shape and the dynamic test (chattering_region.hpp) agree.
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   const auto icr = find_chattering_region(map);
+  const zeno_map<double> exact(map, zeno_policy::resolve);
   ASSERT_TRUE(icr.has_value());
   int inside = 0, outside = 0;
   for (int i = 0; i < 40; ++i) {
@@ -62,7 +63,7 @@ TEST(ChatteringRegion, TheShapeAgreesWithTheDynamics) {
       const impact_state<double> up{x.tau, x.w + 0.01}, down{x.tau, x.w - 0.01};
       const bool shape = icr->contains(x);
       if (shape != icr->contains(up) || shape != icr->contains(down)) continue;
-      EXPECT_EQ(shape, chatters_before_detachment(map, x, 100000).in_region()) << x.tau << " " << x.w;
+      EXPECT_EQ(shape, chatters_before_detachment(exact, x, 100000).in_region()) << x.tau << " " << x.w;
       (shape ? inside : outside) += 1;
     }
   }
@@ -75,14 +76,15 @@ TEST(ChatteringRegion, JustInsideChattersJustOutsideDoesNot) {
   // much above it do not (they run past tau_D along the invariant parabola and fly off).
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   const auto icr = find_chattering_region(map);
+  const zeno_map<double> exact(map, zeno_policy::resolve);
   ASSERT_TRUE(icr.has_value());
   const std::size_t n = icr->arc.size();
   int checked = 0;
   for (std::size_t i = n / 10; i < n - n / 10; i += n / 25) {
     const impact_state<double> p = icr->arc[i];
     if (p.w < 1e-3) continue;
-    EXPECT_TRUE(chatters_before_detachment(map, {p.tau, p.w * (1 - 1e-6)}, 100000).in_region()) << i;
-    EXPECT_FALSE(chatters_before_detachment(map, {p.tau, p.w * (1 + 1e-6)}, 100000).in_region()) << i;
+    EXPECT_TRUE(chatters_before_detachment(exact, {p.tau, p.w * (1 - 1e-6)}, 100000).in_region()) << i;
+    EXPECT_FALSE(chatters_before_detachment(exact, {p.tau, p.w * (1 + 1e-6)}, 100000).in_region()) << i;
     ++checked;
   }
   EXPECT_GT(checked, 10);
@@ -92,23 +94,24 @@ TEST(ChatteringRegion, Fig11EntryIndices) {
   // Index 0 is the ICR itself; a state one impact before a state of the ICR has index 1.
   const impact_map<double> map(parameters<double>(1.4, 0.8));
   const auto icr = find_chattering_region(map);
+  const zeno_map<double> exact(map, zeno_policy::resolve);
   ASSERT_TRUE(icr.has_value());
   const impact_state<double> in{icr->tau_c + 0.5, 0.01};
   ASSERT_TRUE(icr->contains(in));
-  EXPECT_EQ(chattering_entry(map, in, 5).index, 0);
+  EXPECT_EQ(chattering_entry(exact, in, 5).index, 0);
   // Backwards from a state of the ICR (earlier impacts of the same chattering) until the
   // first state outside: it is one impact before the ICR.
   impact_state<double> before = in;
-  for (int n = 0; n < 500 && chatters_before_detachment(map, before, 100000).in_region(); ++n) {
+  for (int n = 0; n < 500 && chatters_before_detachment(exact, before, 100000).in_region(); ++n) {
     before = map.backward(before).state;
   }
-  ASSERT_FALSE(chatters_before_detachment(map, before, 100000).in_region());
-  const chattering_entry_result<double> e = chattering_entry(map, before, 5);
+  ASSERT_FALSE(chatters_before_detachment(exact, before, 100000).in_region());
+  const chattering_entry_result<double> e = chattering_entry(exact, before, 5);
   EXPECT_EQ(e.status, entry_status::entered);
   EXPECT_EQ(e.index, 1);
-  EXPECT_EQ(chattering_entry(map, before, 0).status, entry_status::not_within);
+  EXPECT_EQ(chattering_entry(exact, before, 0).status, entry_status::not_within);
   // The grid version, on a coarse grid: the ICR's cells have index 0, some cells index 1 or 2.
-  const std::vector<int> grid = entry_index_grid(map, -0.3, 0.7, 1.0, 40, 20, 2, 2);
+  const std::vector<int> grid = entry_index_grid(exact, -0.3, 0.7, 1.0, 40, 20, 2, 2);
   int counts[3] = {0, 0, 0};
   for (int v : grid) {
     if (v >= 0) counts[v] += 1;

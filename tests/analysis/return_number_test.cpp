@@ -56,7 +56,7 @@ TEST(MpfrDynamic, MapAgreesWithMpfr50) {
 }
 
 TEST(ChatteringRegion, RestAndObviousOutside) {
-  const impact_map<double> map{parameters<double>(1.4, 0.8)};
+  const zeno_map<double> map{impact_map<double>{parameters<double>(1.4, 0.8)}, zeno_policy::resolve};
   const double tau_d = map.phases().tau_d;
   // At rest in S: in the region at once, no impact.
   const chattering_region_test<double> rest = chatters_before_detachment(map, {0.2, 0.0}, 100);
@@ -76,12 +76,60 @@ TEST(ChatteringRegion, RestAndObviousOutside) {
   EXPECT_LT(slow.tau_inf, tau_d);
   // A budget too small to decide.
   EXPECT_EQ(chatters_before_detachment(map, {0.0, 0.05}, 3).verdict, region_verdict::undecided);
-  EXPECT_THROW(chatters_before_detachment(impact_map<double>{parameters<double>(0.9, 0.8)}, {0.0, 0.1}, 10), error);
+  EXPECT_THROW(
+      chatters_before_detachment(
+          zeno_map<double>{impact_map<double>{parameters<double>(0.9, 0.8)}, zeno_policy::resolve}, {0.0, 0.1}, 10),
+      error);
+}
+
+TEST(ChatteringRegion, TheCallersPolicyDecides) {
+  // Stall ends stuck where resolve rests: the same verdicts and tau_inf. Underflow, with no
+  // accumulation point, is refused.
+  const zeno_map<double> resolve{impact_map<double>{parameters<double>(1.4, 0.8)}, zeno_policy::resolve};
+  const zeno_map<double> stall{resolve.map(), zeno_policy::stall};
+  const double tau_d = resolve.phases().tau_d;
+  for (const impact_state<double>& x : {impact_state<double>{0.0, 0.05}, impact_state<double>{tau_d + 0.01, 3.0},
+                                        impact_state<double>{0.2, 0.0}, impact_state<double>{0.3, 0.2}}) {
+    const chattering_region_test<double> r = chatters_before_detachment(resolve, x, 1000);
+    const chattering_region_test<double> s = chatters_before_detachment(stall, x, 1000);
+    EXPECT_EQ(s.verdict, r.verdict) << x.tau << " " << x.w;
+    EXPECT_EQ(s.tau_inf, r.tau_inf) << x.tau << " " << x.w;
+    EXPECT_EQ(s.impacts, r.impacts) << x.tau << " " << x.w;
+  }
+  const chattering_region_test<double> slow = chatters_before_detachment(stall, {0.0, 0.05}, 1000);
+  EXPECT_TRUE(slow.in_region());
+  EXPECT_EQ(slow.last, event::stuck);
+  EXPECT_THROW(chatters_before_detachment(zeno_map<double>{resolve.map(), zeno_policy::underflow}, {0.0, 0.05}, 1000),
+               error);
+}
+
+TEST(ReturnNumber, TheCallersPolicyDecides) {
+  // The return is decided at the first accumulation point, which stall and resolve both reach.
+  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
+  const detachment_return<quad> r = follow_detachment_orbit(zeno_map<quad>{map, zeno_policy::resolve}, 10000);
+  const detachment_return<quad> s = follow_detachment_orbit(zeno_map<quad>{map, zeno_policy::stall}, 10000);
+  EXPECT_EQ(s.status, return_status::returned);
+  EXPECT_EQ(s.R, 43);
+  EXPECT_EQ(s.R, r.R);
+  EXPECT_EQ(s.tau_inf, r.tau_inf);
+  EXPECT_EQ(s.period, r.period);
+  EXPECT_EQ(s.impacts, r.impacts);
+  EXPECT_THROW(follow_detachment_orbit(zeno_map<quad>{map, zeno_policy::underflow}, 10000), error);
+  const return_number_result<double> low = return_number<double, quad>(1.4, 0.8, zeno_policy::stall, 10000);
+  EXPECT_EQ(low.low.R, 43);
+  const return_number_result<double> low_resolve = return_number<double, quad>(1.4, 0.8, zeno_policy::resolve, 10000);
+  EXPECT_EQ(low.agreed, low_resolve.agreed);
+  EXPECT_EQ(low.low.tau_inf, low_resolve.low.tau_inf);
+  EXPECT_THROW((return_number<double, quad>(1.4, 0.8, zeno_policy::underflow, 10000)), error);
+  auto none = [](std::int64_t, std::int64_t) {};
+  EXPECT_THROW((return_number_sweep<double, quad>(linear_grid<double>{1.3, 1.5, 3}, 0.8, zeno_policy::underflow, 10, 0,
+                                                  1, none)),
+               error);
 }
 
 TEST(ReturnNumber, ChattersDirectlyBelowThreshold) {
   for (double kappa : {1.1, 1.2}) {
-    const return_number_result<double> r = return_number<double, quad>(kappa, 0.8, 10000);
+    const return_number_result<double> r = return_number<double, quad>(kappa, 0.8, zeno_policy::resolve, 10000);
     EXPECT_TRUE(r.converged) << kappa;
     EXPECT_EQ(r.low.R, 0) << kappa;
     EXPECT_EQ(r.low.period, 1) << kappa;
@@ -92,7 +140,7 @@ TEST(ReturnNumber, ChattersDirectlyBelowThreshold) {
 
 TEST(ReturnNumber, Kappa14AgreesWithTheDynamicRegionTest) {
   // Off-by-one guard: x_1 .. x_R are outside the ICR by the dynamic test, x_(R+1) inside.
-  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
+  const zeno_map<quad> map{impact_map<quad>{parameters<quad>(quad(1.4), quad(0.8))}, zeno_policy::resolve};
   std::vector<impact_state<quad>> orbit;
   const detachment_return<quad> d = follow_detachment_orbit(map, 10000, [&](std::int64_t, const impact_state<quad>& x) {
     orbit.push_back(x);
@@ -111,7 +159,7 @@ TEST(ReturnNumber, Kappa14AgreesWithTheDynamicRegionTest) {
 
 TEST(ReturnNumber, BudgetBoundaryIsExact) {
   // R = 43 at kappa = 1.4: returned iff R_max >= 43.
-  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
+  const zeno_map<quad> map{impact_map<quad>{parameters<quad>(quad(1.4), quad(0.8))}, zeno_policy::resolve};
   EXPECT_EQ(follow_detachment_orbit(map, 43).status, return_status::returned);
   EXPECT_EQ(follow_detachment_orbit(map, 42).status, return_status::no_return);
   EXPECT_EQ(follow_detachment_orbit(map, 0).status, return_status::no_return);
@@ -120,14 +168,13 @@ TEST(ReturnNumber, BudgetBoundaryIsExact) {
 TEST(ReturnNumber, TheOrbitReturnsToTheDetachmentPointAfterThePeriod) {
   // iterate_periodic of the exact map from (tau_D, 0): after the accumulation the stick rule
   // lifts off at tau_D + period, and the impacts then repeat those of the first lap.
-  const impact_map<quad> map{parameters<quad>(quad(1.4), quad(0.8))};
-  const detachment_return<quad> d = follow_detachment_orbit(map, 10000);
+  const zeno_map<quad> z{impact_map<quad>{parameters<quad>(quad(1.4), quad(0.8))}, zeno_policy::resolve};
+  const detachment_return<quad> d = follow_detachment_orbit(z, 10000);
   ASSERT_EQ(d.period, 15);
-  const quad tau_d = map.phases().tau_d;
+  const quad tau_d = z.phases().tau_d;
   std::vector<impact_state<quad>> lap;
   bool lifted = false;
   std::int64_t after = 0;
-  const zeno_map<quad> z{map, zeno_policy::resolve};
   iterate_periodic<quad>(z, {tau_d, quad(0)}, 100000, [&](std::int64_t, const step_result<quad>& s) {
     if (!lifted) {
       if (s.what == event::stick) {
@@ -154,13 +201,14 @@ TEST(ReturnNumber, TheOrbitReturnsToTheDetachmentPointAfterThePeriod) {
 TEST(ReturnNumber, ReliabilityAtKappa14And18) {
   // kappa = 1.4: double finds R = 43 too, but its orbit parts from quad's (tau_inf off by 0.02),
   // so it is not converged; quad against 60 digits is.
-  const return_number_result<double> d = return_number<double, quad>(1.4, 0.8, 10000);
+  const return_number_result<double> d = return_number<double, quad>(1.4, 0.8, zeno_policy::resolve, 10000);
   EXPECT_EQ(d.low.R, 43);
   EXPECT_FALSE(d.converged);
   EXPECT_GT(d.agreed, 10);
   EXPECT_LT(d.agreed, 43);
   const precision_scope<mpfr_dynamic> scope(60);
-  const return_number_result<quad> q = return_number<quad, mpfr_dynamic>(quad(1.4), quad(0.8), 10000);
+  const return_number_result<quad> q =
+      return_number<quad, mpfr_dynamic>(quad(1.4), quad(0.8), zeno_policy::resolve, 10000);
   EXPECT_TRUE(q.converged);
   EXPECT_EQ(q.low.R, 43);
   EXPECT_EQ(q.high.R, 43);
@@ -168,20 +216,24 @@ TEST(ReturnNumber, ReliabilityAtKappa14And18) {
   // kappa = 1.8: double's period is not what quad finds (737): unconverged. Which wrong value
   // double gives depends on the last bits of the landing solver, so only that it is wrong is
   // asserted.
-  const return_number_result<double> e = return_number<double, quad>(1.8, 0.8, 10000);
+  const return_number_result<double> e = return_number<double, quad>(1.8, 0.8, zeno_policy::resolve, 10000);
   EXPECT_NE(e.low.period, 737);
   EXPECT_FALSE(e.converged);
-  EXPECT_EQ(follow_detachment_orbit(impact_map<quad>{parameters<quad>(quad(1.8), quad(0.8))}, 10000).period, 737);
-  EXPECT_THROW((return_number<quad, double>(quad(1.4), quad(0.8), 10)), error);
+  EXPECT_EQ(follow_detachment_orbit(
+                zeno_map<quad>{impact_map<quad>{parameters<quad>(quad(1.8), quad(0.8))}, zeno_policy::resolve}, 10000)
+                .period,
+            737);
+  EXPECT_THROW((return_number<quad, double>(quad(1.4), quad(0.8), zeno_policy::resolve, 10)), error);
 }
 
 TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
   // kappa = 1.2357142857142858 has no return within 2e5 impacts in double (r = 0.8): the low
   // orbit runs to R_max and reports at every 2^16 impacts; its result does not depend on it.
   std::vector<double> reported;
-  const return_number_result<double> a =
-      return_number<double, long double>(1.2357142857142858, 0.8, 200000, [&](double f) { reported.push_back(f); });
-  const return_number_result<double> b = return_number<double, long double>(1.2357142857142858, 0.8, 200000);
+  const return_number_result<double> a = return_number<double, long double>(
+      1.2357142857142858, 0.8, zeno_policy::resolve, 200000, [&](double f) { reported.push_back(f); });
+  const return_number_result<double> b =
+      return_number<double, long double>(1.2357142857142858, 0.8, zeno_policy::resolve, 200000);
   EXPECT_EQ(a.low.status, return_status::no_return);
   EXPECT_EQ(b.low.status, a.low.status);
   EXPECT_EQ(b.agreed, a.agreed);
@@ -193,8 +245,8 @@ TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
 TEST(ReturnNumber, SweepDoesNotDependOnThreads) {
   const linear_grid<double> grid{1.3, 1.7, 24};
   auto none = [](std::int64_t, std::int64_t) {};
-  const auto one = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, 2000, 40, 1, none);
-  const auto two = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, 2000, 40, 2, none);
+  const auto one = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, zeno_policy::resolve, 2000, 40, 1, none);
+  const auto two = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, zeno_policy::resolve, 2000, 40, 2, none);
   ASSERT_EQ(one.size(), two.size());
   int converged = 0;
   for (std::size_t i = 0; i < one.size(); ++i) {
@@ -206,7 +258,9 @@ TEST(ReturnNumber, SweepDoesNotDependOnThreads) {
   }
   EXPECT_GT(converged, 0);
   EXPECT_LT(converged, 24);
-  EXPECT_THROW((return_number_sweep<double, quad>(linear_grid<double>{1.0, 1.5, 3}, 0.8, 10, 0, 1, none)), error);
+  EXPECT_THROW(
+      (return_number_sweep<double, quad>(linear_grid<double>{1.0, 1.5, 3}, 0.8, zeno_policy::resolve, 10, 0, 1, none)),
+      error);
 }
 
 }  // namespace

@@ -3,20 +3,27 @@
 // state in the ICR, j for a state in P^-j(ICR) but in no earlier pre-image (Fig. 11). The
 // return number R of the detachment trajectory is this index of its first impact P(tau_D, 0).
 //
-// One pass, no re-runs: follow the exact map (zeno resolve) from x to its first accumulation
+// One pass, no re-runs: follow the caller's dynamics from x to its first accumulation point
 // tau_inf. Every state x_j before it has that accumulation ahead, so x_j is in the ICR iff its
 // next detachment instant is >= tau_inf (chattering_region.hpp); next detachment is
 // non-decreasing along the orbit, so the entry is the first state after the last detachment
 // instant before tau_inf. "Not within max_index" is exact as well: once the first state of the
 // current block of states (those sharing a next detachment instant) has index > max_index,
 // none before it was in the ICR.
+//
+// The dynamics (a zeno_dynamics, iterate.hpp) must reach accumulation points: policy resolve
+// (the orbit rests there, event accumulation) or stall (it ends there, event stuck). Both sum
+// the same tail, so they give the same entry, index and tau_inf; only the last event differs.
+// Underflow is refused: it has no accumulation point, only the impact where w underflows.
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "chatter/accumulation.hpp"
+#include "chatter/error.hpp"
 #include "chatter/iterate.hpp"
 #include "chatter/model/phase.hpp"
 #include "chatter/roots/tolerance.hpp"
@@ -52,6 +59,17 @@ template <real_number Real>
 Real detachment_at_or_after(const phase_geometry<Real>& g, const Real& tau) {
   using std::ceil;
   return g.tau_d + ceil(tau - g.tau_d - tolerance<Real>::phase_snap(tau));
+}
+
+// The rule of every analysis decided at accumulation points (entry, region, return number).
+inline constexpr const char* accumulation_point_rule =
+    "needs accumulation points: zeno policy resolve or stall, not underflow";
+
+// Throws chatter::error, naming the analysis and the rule, for a policy without accumulation points.
+inline void require_accumulation_points(zeno_policy policy, std::string_view analysis) {
+  if (policy == zeno_policy::underflow) {
+    throw error(std::string(analysis) + ": " + accumulation_point_rule);
+  }
 }
 
 enum class entry_status {
@@ -105,22 +123,25 @@ int entry_code(const chattering_entry_result<Real>& e) {
 // most even for MPFR with hundreds of digits at r = 0.95.
 inline constexpr std::int64_t entry_safety_impacts = 1000000;
 
-// on_impact(n, x_n) -> bool sees every explicit impact and may stop the orbit (undecided).
-template <real_number Real, class OnImpact>
-chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, const impact_state<Real>& x,
-                                               std::int64_t max_index, OnImpact&& on_impact) {
-  if (!map.phases().lifts_off) throw error("chattering entry: needs kappa > 1 (a detachment phase)");
+// The entry of x under `dynamics` (see the top of the file). on_impact(n, x_n) -> bool sees
+// every explicit impact and may stop the orbit (undecided).
+template <class Dynamics, class OnImpact, real_number Real = map_real_t<Dynamics>>
+requires zeno_dynamics<Dynamics, Real> chattering_entry_result<Real> chattering_entry(const Dynamics& dynamics,
+                                                                                      const impact_state<Real>& x,
+                                                                                      std::int64_t max_index,
+                                                                                      OnImpact&& on_impact) {
+  require_accumulation_points(dynamics.policy(), "chattering entry");
+  if (!dynamics.phases().lifts_off) throw error("chattering entry: needs kappa > 1 (a detachment phase)");
   if (max_index < 0) throw error("chattering entry: the largest index must be >= 0");
-  const phase_geometry<Real>& g = map.phases();
+  const phase_geometry<Real>& g = dynamics.phases();
   chattering_entry_result<Real> out;
   out.last_state = x;
   std::int64_t block = next_detachment_index(g, x.tau);  // next detachment of the latest state
   std::int64_t first_of_block = 0;
-  const zeno_map<Real> z{map, zeno_policy::resolve};
   const orbit_end<Real> end = iterate_periodic<Real>(
-      z, x, max_index + 1 + entry_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
+      dynamics, x, max_index + 1 + entry_safety_impacts, [&](std::int64_t n, const step_result<Real>& s) {
         out.last = s.what;
-        if (s.what == event::accumulation || s.what == event::stick) {
+        if (s.what == event::accumulation || s.what == event::stuck || s.what == event::stick) {
           // A stick is a rest from a state with w = 0 (a grazing landing, or x itself).
           out.tau_inf = s.what == event::stick ? out.last_state.tau : s.state.tau;
           if (out.tau_inf > g.tau_d + Real(block)) return false;  // a tail past tau_D: undecided
@@ -146,19 +167,22 @@ chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, cons
   return out;
 }
 
-template <real_number Real>
-chattering_entry_result<Real> chattering_entry(const impact_map<Real>& map, const impact_state<Real>& x,
-                                               std::int64_t max_index) {
-  return chattering_entry(map, x, max_index, [](std::int64_t, const impact_state<Real>&) { return true; });
+template <class Dynamics, real_number Real = map_real_t<Dynamics>>
+requires zeno_dynamics<Dynamics, Real> chattering_entry_result<Real> chattering_entry(const Dynamics& dynamics,
+                                                                                      const impact_state<Real>& x,
+                                                                                      std::int64_t max_index) {
+  return chattering_entry(dynamics, x, max_index, [](std::int64_t, const impact_state<Real>&) { return true; });
 }
 
 // The entry code (entry_code) on a grid of states: nx phases from phase_lo (cell centres, one
 // period wide at most) times ny velocities in (0, w_max]. Row-major from the lowest w;
-// bit-identical for any threads.
-template <real_number Real>
-std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, double phase_hi, double w_max, int nx,
-                                  int ny, int max_index, unsigned threads,
-                                  const std::function<void(std::int64_t rows_done, std::int64_t rows)>& progress = {}) {
+// bit-identical for any threads. The workers share `dynamics`, whose steps must be safe to
+// take concurrently (zeno_map's are: they are const and keep no state).
+template <class Dynamics, real_number Real = map_real_t<Dynamics>>
+requires zeno_dynamics<Dynamics, Real> std::vector<int> entry_index_grid(
+    const Dynamics& dynamics, double phase_lo, double phase_hi, double w_max, int nx, int ny, int max_index,
+    unsigned threads, const std::function<void(std::int64_t rows_done, std::int64_t rows)>& progress = {}) {
+  require_accumulation_points(dynamics.policy(), "entry index grid");
   if (nx < 1 || ny < 1) throw error("entry index grid: at least one cell each way");
   if (!(phase_hi > phase_lo && phase_hi - phase_lo <= 1 && w_max > 0)) {
     throw error("entry index grid: phases must span (0, 1] periods and w_max must be > 0");
@@ -170,7 +194,7 @@ std::vector<int> entry_index_grid(const impact_map<Real>& map, double phase_lo, 
         for (int i = 0; i < nx; ++i) {
           const impact_state<Real> x{Real(phase_lo + (phase_hi - phase_lo) * (i + 0.5) / nx),
                                      Real(w_max * (static_cast<double>(j) + 0.5) / ny)};
-          const chattering_entry_result<Real> e = chattering_entry(map, x, max_index);
+          const chattering_entry_result<Real> e = chattering_entry(dynamics, x, max_index);
           out[static_cast<std::size_t>(j) * nx + i] = entry_code(e);
         }
       },

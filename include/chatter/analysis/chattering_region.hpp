@@ -1,11 +1,11 @@
 #pragma once
 // The invariant chattering region (ICR) of the paper's section 5, by its dynamic
-// definition: a state x lies in the ICR iff its forward orbit under the exact map
-// (zeno_policy::resolve) reaches an accumulation point tau_inf no later than the next
-// detachment instant after x.tau, i.e. the ball chatters and comes to rest within the
-// excitation period it is in ("directly experiences chattering in its immediate future").
-// The geometric description (the region under the invariant manifold between (tau_C, 0)
-// and (tau_D, 0)) is a separate test; this one needs no manifold and holds for any state.
+// definition: a state x lies in the ICR iff its forward orbit under the exact motion reaches
+// an accumulation point tau_inf no later than the next detachment instant after x.tau, i.e.
+// the ball chatters and comes to rest within the excitation period it is in ("directly
+// experiences chattering in its immediate future"). The geometric description (the region
+// under the invariant manifold between (tau_C, 0) and (tau_D, 0)) is a separate test; this
+// one needs no manifold and holds for any state.
 //
 // "The next detachment instant after tau" is the smallest tau_D + k > tau. A phase at a
 // detachment instant (within the map's phase snap) counts as at it, so from (tau_D, 0),
@@ -16,7 +16,7 @@
 
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/error.hpp"
-#include "chatter/impact_map.hpp"
+#include "chatter/iterate.hpp"
 #include "chatter/model/phase.hpp"
 #include "chatter/roots/tolerance.hpp"
 
@@ -48,21 +48,23 @@ Real detachment_resolution(const Real& detachment) {
   return 64 * tolerance<Real>::phase_snap(detachment);
 }
 
-// The dynamic ICR membership test of x, with at most `budget` steps of the map: x is in the
+// The dynamic ICR membership test of x, with at most `budget` steps of `dynamics`: x is in the
 // region iff its entry index (chattering_entry.hpp) is 0. On top of it: the border (an impact
 // within detachment_resolution below the detachment instant is undecided, not followed for
-// ever), and a summed tail that runs past the detachment instant counts as outside.
-template <real_number Real>
-chattering_region_test<Real> chatters_before_detachment(const impact_map<Real>& map, const impact_state<Real>& x,
-                                                        std::int64_t budget) {
-  if (!map.phases().lifts_off) throw error("chattering region: needs kappa > 1 (a detachment phase)");
+// ever), and a summed tail that runs past the detachment instant counts as outside. The
+// dynamics must reach accumulation points, as for the entry: resolve or stall, which agree.
+template <class Dynamics, real_number Real = map_real_t<Dynamics>>
+requires zeno_dynamics<Dynamics, Real> chattering_region_test<Real> chatters_before_detachment(
+    const Dynamics& dynamics, const impact_state<Real>& x, std::int64_t budget) {
+  require_accumulation_points(dynamics.policy(), "chattering region");
+  if (!dynamics.phases().lifts_off) throw error("chattering region: needs kappa > 1 (a detachment phase)");
   if (budget < 1) throw error("chattering region: the impact budget must be >= 1");
-  const Real detachment = next_detachment(map.phases(), x.tau);
+  const Real detachment = next_detachment(dynamics.phases(), x.tau);
   const Real resolution = detachment_resolution(detachment);
-  const chattering_entry_result<Real> e = chattering_entry(map, x, 0, [&](std::int64_t n, const impact_state<Real>& y) {
-    return n < budget && !(detachment - y.tau < resolution);
-  });
-  const bool rested = e.last == event::accumulation || e.last == event::stick;
+  const chattering_entry_result<Real> e = chattering_entry(
+      dynamics, x, 0,
+      [&](std::int64_t n, const impact_state<Real>& y) { return n < budget && !(detachment - y.tau < resolution); });
+  const bool rested = e.last == event::accumulation || e.last == event::stuck || e.last == event::stick;
   chattering_region_test<Real> t{region_verdict::undecided, rested ? e.tau_inf : e.last_state.tau, detachment,
                                  e.impacts, e.last};
   if (e.status == entry_status::entered) {

@@ -63,8 +63,9 @@ struct chattering_region_border {
 // 1e-3 around the tracked value; if the bracket does not hold, the tracked value stays.
 template <real_number Real>
 Real refine_tau_c(const impact_map<Real>& map, const Real& tracked) {
+  const zeno_map<Real> exact{map, zeno_policy::resolve};
   auto inside = [&](const Real& tau) {
-    return chatters_before_detachment(map, impact_state<Real>{tau, Real(0)}, 100000).in_region();
+    return chatters_before_detachment(exact, impact_state<Real>{tau, Real(0)}, 100000).in_region();
   };
   const Real lowest = map.phases().tau_d - Real(1) + tolerance<Real>::phase_snap(tracked);
   Real lo = tracked - Real(1) / 1000, hi = tracked + Real(1) / 1000;

@@ -68,18 +68,21 @@ struct detachment_return {
   const char* reason = nullptr;  // undecided on enclosures: the decision not settled
 };
 
-// The detachment trajectory up to its return; on_impact(j, x_j) -> bool sees every explicit
-// impact and may stop the orbit (status undecided) by returning false. R is the entry index
-// (chattering_entry.hpp) of its first impact x_1 = P(tau_D, 0).
-template <real_number Real, class OnImpact>
-detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std::int64_t max_return,
-                                                OnImpact&& on_impact) {
+// The detachment trajectory under `dynamics` up to its return; on_impact(j, x_j) -> bool sees
+// every explicit impact and may stop the orbit (status undecided) by returning false. R is the
+// entry index (chattering_entry.hpp) of its first impact x_1 = P(tau_D, 0), so the dynamics
+// must reach accumulation points: resolve or stall, which give the same R, tau_inf and period.
+template <class Dynamics, class OnImpact, real_number Real = map_real_t<Dynamics>>
+requires zeno_dynamics<Dynamics, Real> detachment_return<Real> follow_detachment_orbit(const Dynamics& dynamics,
+                                                                                       std::int64_t max_return,
+                                                                                       OnImpact&& on_impact) {
   using std::floor;
-  if (!map.phases().lifts_off) throw error("return number: needs kappa > 1 (a detachment phase)");
+  require_accumulation_points(dynamics.policy(), "return number");
+  if (!dynamics.phases().lifts_off) throw error("return number: needs kappa > 1 (a detachment phase)");
   if (max_return < 0) throw error("return number: R_max must be >= 0");
-  const phase_geometry<Real>& g = map.phases();
+  const phase_geometry<Real>& g = dynamics.phases();
   detachment_return<Real> out;
-  const step_result<Real> lift_off = map.forward(resting_before_detachment<Real>());
+  const step_result<Real> lift_off = dynamics(resting_before_detachment<Real>());
   if (lift_off.what == event::undecided) {
     out.reason = lift_off.reason;
     return out;
@@ -88,7 +91,7 @@ detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std
   out.impacts = 1;
   if (!static_cast<bool>(on_impact(1, first))) return out;
   const chattering_entry_result<Real> e = chattering_entry(
-      map, first, max_return,
+      dynamics, first, max_return,
       [&](std::int64_t n, const impact_state<Real>& x) { return static_cast<bool>(on_impact(n + 1, x)); });
   out.impacts += e.impacts;
   out.reason = e.reason;
@@ -103,9 +106,10 @@ detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std
   return out;
 }
 
-template <real_number Real>
-detachment_return<Real> follow_detachment_orbit(const impact_map<Real>& map, std::int64_t max_return) {
-  return follow_detachment_orbit(map, max_return, [](std::int64_t, const impact_state<Real>&) { return true; });
+template <class Dynamics, real_number Real = map_real_t<Dynamics>>
+requires zeno_dynamics<Dynamics, Real> detachment_return<Real> follow_detachment_orbit(const Dynamics& dynamics,
+                                                                                       std::int64_t max_return) {
+  return follow_detachment_orbit(dynamics, max_return, [](std::int64_t, const impact_state<Real>&) { return true; });
 }
 
 // The return number at one kappa in two precisions (see the top of the file).
@@ -127,20 +131,22 @@ Low return_tolerance() {
   return sqrt(epsilon<Low>());
 }
 
-// kappa and r are Low values; the high orbit uses the same binary values. For a run-time
-// precision High the caller's thread must have set its precision (precision_scope).
+// kappa and r are Low values; the high orbit uses the same binary values; both orbits follow P
+// under `policy` (resolve or stall). For a run-time precision High the caller's thread must have
+// set its precision (precision_scope).
 // progress (optional) gets the fraction of the most work left to do, every 2^16 impacts: the low
 // orbit's impacts of R_max, then the high orbit's.
 template <real_number Low, real_number High>
-return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int64_t max_return,
+return_number_result<Low> return_number(const Low& kappa, const Low& r, zeno_policy policy, std::int64_t max_return,
                                         const std::function<void(double)>& progress = {}) {
   using std::abs;
   if (!(precision_bits<High>() > precision_bits<Low>())) {
     throw error("return number: the high precision must have more bits than the low one");
   }
+  require_accumulation_points(policy, "return number");
   return_number_result<Low> out{kappa, {}, {}, false, 0};
   std::vector<impact_state<Low>> orbit;
-  const impact_map<Low> low_map{parameters<Low>(kappa, r)};
+  const zeno_map<Low> low_map{impact_map<Low>{parameters<Low>(kappa, r)}, policy};
   const double most = 2 * (static_cast<double>(max_return) + 1);
   auto report = [&](std::int64_t j, double done_before) {
     if (progress && j % 65536 == 0) progress((done_before + static_cast<double>(j)) / most);
@@ -154,7 +160,8 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int
   const High tol = convert_real<High>(return_tolerance<Low>());
   const High tau_inf_low = convert_real<High>(out.low.tau_inf);
   bool parted = false;
-  const impact_map<High> high_map{parameters<High>(convert_real<High>(kappa), convert_real<High>(r))};
+  const zeno_map<High> high_map{impact_map<High>{parameters<High>(convert_real<High>(kappa), convert_real<High>(r))},
+                                policy};
   const detachment_return<High> h =
       follow_detachment_orbit(high_map, max_return, [&](std::int64_t j, const impact_state<High>& x) {
         report(j, most / 2);
@@ -183,17 +190,19 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, std::int
 // high_digits10 sets a run-time High precision (mpfr_dynamic) in every worker thread.
 template <real_number Low, real_number High, class Progress>
 std::vector<return_number_result<Low>> return_number_sweep(const linear_grid<Low>& kappa, const Low& r,
-                                                           std::int64_t max_return, unsigned high_digits10,
-                                                           unsigned threads, Progress&& progress) {
+                                                           zeno_policy policy, std::int64_t max_return,
+                                                           unsigned high_digits10, unsigned threads,
+                                                           Progress&& progress) {
   if (!(kappa.first > Low(1))) throw error("return number: every kappa must be > 1 (a detachment phase)");
   if (!parameters<Low>::valid_r(r)) throw error(std::string("return number: ") + parameters<Low>::r_rule);
+  require_accumulation_points(policy, "return number");
   const precision_scope<High> caller(high_digits10);
   std::vector<return_number_result<Low>> results(static_cast<std::size_t>(kappa.n));
   parallel_for(
       kappa.n, threads,
       [&](std::int64_t i) {
         const precision_scope<High> worker(high_digits10);
-        results[static_cast<std::size_t>(i)] = return_number<Low, High>(kappa[i], r, max_return);
+        results[static_cast<std::size_t>(i)] = return_number<Low, High>(kappa[i], r, policy, max_return);
       },
       [&](std::int64_t done) { progress(done, kappa.n); });
   return results;

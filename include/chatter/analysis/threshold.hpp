@@ -69,7 +69,8 @@ threshold_side detachment_side(const Real& kappa, const Real& r) {
     const step_result<Real> lift_off = map.forward(resting_before_detachment<Real>());
     if (lift_off.what == event::undecided) return threshold_side::undecided;
     if (!(lift_off.state.tau < map.phases().tau_d + Real(1))) return threshold_side::above;
-    const chattering_region_test<Real> t = chatters_before_detachment(map, lift_off.state, threshold_impact_budget);
+    const chattering_region_test<Real> t =
+        chatters_before_detachment(zeno_map<Real>{map, zeno_policy::resolve}, lift_off.state, threshold_impact_budget);
     switch (t.verdict) {
       case region_verdict::inside:
         return t.tau_inf < t.detachment ? threshold_side::below : threshold_side::above;
