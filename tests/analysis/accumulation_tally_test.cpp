@@ -37,6 +37,19 @@ TEST(TallyAccumulations, ThePureMapStopsAtTheFirst) {
   EXPECT_EQ(*stall.first_tau_inf, *resolve.first_tau_inf);  // the same orbit up to there
 }
 
+TEST(TallyAccumulations, CountsWhatTheGivenMapReports) {
+  // The pure map P (forward_map) has no policy: it follows chattering impact by impact and
+  // reports no accumulation point, where resolve meets several on the same orbit.
+  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const accumulation_tally<double> pure =
+      tally_accumulations(forward_map<double>{map}, impact_state<double>{0.0, 1.0}, 3000);
+  EXPECT_EQ(pure.accumulations, 0);
+  EXPECT_FALSE(pure.first_tau_inf);
+  EXPECT_GT(tally_accumulations(zeno_map<double>(map, zeno_policy::resolve), impact_state<double>{0.0, 1.0}, 3000)
+                .accumulations,
+            1);
+}
+
 TEST(TallyAccumulations, AnOrbitWithoutOneHasNoFirstPhase) {
   const accumulation_tally<double> t = tally(1.8, zeno_policy::resolve, 3);
   EXPECT_EQ(t.impacts, 3);

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <optional>
 
-#include "chatter/accumulation.hpp"
 #include "chatter/iterate.hpp"
 
 namespace chatter {
@@ -19,10 +18,12 @@ struct accumulation_tally {
   event last = event::flight;         // the last step's event, or what ended the orbit (rest, escape)
 };
 
-// The tally of `impacts` steps of `map` from `start` (absolute phases, iterate_periodic).
-template <real_number Real>
-accumulation_tally<Real> tally_accumulations(const zeno_map<Real>& map, const impact_state<Real>& start,
-                                             std::int64_t impacts) {
+// The tally of `impacts` steps of `map` from `start` (absolute phases, iterate_periodic), under
+// whichever policy the map carries: counting is meaningful under all three.
+template <real_number Real, class Map>
+requires discrete_map<Map, Real> accumulation_tally<Real> tally_accumulations(const Map& map,
+                                                                              const impact_state<Real>& start,
+                                                                              std::int64_t impacts) {
   accumulation_tally<Real> t;
   const orbit_end<Real> end =
       iterate_periodic<Real>(map, start, impacts, [&](std::int64_t, const step_result<Real>& r) {
