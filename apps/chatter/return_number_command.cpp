@@ -113,13 +113,10 @@ void check_work(const return_number_options& o, std::int64_t points, double limi
   }
 }
 
-// return_number keeps each LOW orbit it follows, one state per impact, in every thread at once.
-inline constexpr double max_kept_orbit_bytes = 2.0 * (1 << 30);
-
 template <real_number Low>
 void check_memory(const return_number_options& o, std::int64_t points, unsigned threads) {
   const double orbits = static_cast<double>(std::min<std::int64_t>(points, threads));
-  const double bytes = orbits * static_cast<double>(o.max_impacts + 1) * static_cast<double>(sizeof(impact_state<Low>));
+  const double bytes = return_number_kept_bytes<Low>(points, threads, o.max_impacts);
   if (bytes > max_kept_orbit_bytes) {
     throw error(
         fmt::format("--max-impacts {}: {:.0f} {} of up to {} impacts at {} bytes each, kept at once, need {:.3g} GiB, "
@@ -150,7 +147,7 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
               bar.update_fraction(1);
               return one;
             }()}
-          : return_number_sweep<Low, High>(grid, r, zeno_policy::resolve, o.max_impacts, high_digits, threads,
+          : return_number_sweep<Low, High>(grid.points(), r, zeno_policy::resolve, o.max_impacts, high_digits, threads,
                                            [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
 

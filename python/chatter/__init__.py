@@ -17,6 +17,15 @@ mpmath.mpf at the precision's bits (decimal strings where mpmath is missing), ne
     '1.223468'
 """
 
-from ._chatter import ImpactMap, Orbit, StepResult, Threshold, kappa_hat, orbit
+from ._chatter import ImpactMap, Orbit, ReturnNumbers, StepResult, Threshold, kappa_hat, orbit, return_number
 
-__all__ = ["ImpactMap", "Orbit", "StepResult", "Threshold", "kappa_hat", "orbit"]
+__all__ = [
+    "ImpactMap",
+    "Orbit",
+    "ReturnNumbers",
+    "StepResult",
+    "Threshold",
+    "kappa_hat",
+    "orbit",
+    "return_number",
+]

@@ -52,11 +52,13 @@ template <real_number Real>
 batch<Real> read_batch(const std::vector<std::pair<std::string_view, py::handle>>& arguments) {
   batch<Real> out;
   for (const auto& [name, value] : arguments) out.scalar = out.scalar && detail::is_scalar_argument(value);
+  out.values.reserve(arguments.size());
   if (out.scalar) {
     for (const auto& [name, value] : arguments) out.values.push_back({real_argument<Real>(name, value)});
     return out;
   }
   std::vector<std::pair<std::string_view, py::array>> arrays;
+  arrays.reserve(arguments.size());
   for (const auto& [name, value] : arguments) arrays.emplace_back(name, detail::as_array(name, value));
   out.shape = detail::broadcast_shape(arrays);
   const py::module_ np = py::module_::import("numpy");

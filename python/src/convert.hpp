@@ -72,6 +72,16 @@ py::object to_python(const Real& x) {
   }
 }
 
+// A value in an error message: a float as Python writes it, beyond double its decimal.
+template <real_number Real>
+std::string value_text(const Real& x) {
+  if constexpr (std::is_same_v<Real, double>) {
+    return argument_text(py::float_(x));
+  } else {
+    return format_real(x);
+  }
+}
+
 // Event names as a numpy array of fixed-width strings (dtype <U12) of the given shape, or a str.
 py::object event_column(const std::vector<event>& events, const std::vector<py::ssize_t>& shape, bool scalar);
 

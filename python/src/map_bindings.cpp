@@ -31,7 +31,7 @@ class typed_map {
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_finite(taus[i])) parse_option<Real>(element_name("tau", b.scalar, i), format_real(taus[i]));
       check_argument<Real>(
-          element_name("w", b.scalar, i), argument_text(to_python(ws[i])), ws[i],
+          element_name("w", b.scalar, i), value_text(ws[i]), ws[i],
           [](const Real& v) { return is_finite(v) && !(v < Real(0)); }, velocity_rule);
     }
     std::vector<Real> tau_out(n), w_out(n), time_out(n);

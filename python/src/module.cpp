@@ -22,8 +22,9 @@ PYBIND11_MODULE(_chatter, m) {
   m.doc() =
       "The exact impact maps of the harmonically excited bouncing ball (P and P^-1), their orbits and the "
       "analyses of chattering.";
-  // A broken contract (bad argument) is a ValueError with the CLI's message.
-  pybind11::register_exception_translator([](std::exception_ptr p) {
+  // A broken contract (bad argument) is a ValueError with the CLI's message. (pybind11 takes the
+  // translator as void(*)(std::exception_ptr): the pointer by value.)
+  pybind11::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const chatter::error& e) {
@@ -33,4 +34,5 @@ PYBIND11_MODULE(_chatter, m) {
   chatter::python::bind_map(m);
   chatter::python::bind_orbit(m);
   chatter::python::bind_threshold(m);
+  chatter::python::bind_return_number(m);
 }

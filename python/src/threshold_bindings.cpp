@@ -20,7 +20,7 @@ threshold_columns run_kappa_hat(const py::handle& r, int digits, const precision
   batch<Real> b = read_batch<Real>({{"r", r}});
   const std::vector<Real>& rs = b.values[0];
   for (std::size_t i = 0; i < rs.size(); ++i) {
-    check_argument<Real>(element_name("r", b.scalar, i), format_real(rs[i]), rs[i], parameters<Real>::valid_r,
+    check_argument<Real>(element_name("r", b.scalar, i), value_text(rs[i]), rs[i], parameters<Real>::valid_r,
                          parameters<Real>::r_rule);
   }
   std::vector<threshold_bracket<Real>> brackets;

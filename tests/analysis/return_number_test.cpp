@@ -122,8 +122,8 @@ TEST(ReturnNumber, TheCallersPolicyDecides) {
   EXPECT_EQ(low.low.tau_inf, low_resolve.low.tau_inf);
   EXPECT_THROW((return_number<double, quad>(1.4, 0.8, zeno_policy::underflow, 10000)), error);
   auto none = [](std::int64_t, std::int64_t) {};
-  EXPECT_THROW((return_number_sweep<double, quad>(linear_grid<double>{1.3, 1.5, 3}, 0.8, zeno_policy::underflow, 10, 0,
-                                                  1, none)),
+  EXPECT_THROW((return_number_sweep<double, quad>(std::vector<double>{1.3, 1.4, 1.5}, 0.8, zeno_policy::underflow, 10,
+                                                  0, 1, none)),
                error);
 }
 
@@ -245,8 +245,10 @@ TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
 TEST(ReturnNumber, SweepDoesNotDependOnThreads) {
   const linear_grid<double> grid{1.3, 1.7, 24};
   auto none = [](std::int64_t, std::int64_t) {};
-  const auto one = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, zeno_policy::resolve, 2000, 40, 1, none);
-  const auto two = return_number_sweep<double, mpfr_dynamic>(grid, 0.8, zeno_policy::resolve, 2000, 40, 2, none);
+  const auto one =
+      return_number_sweep<double, mpfr_dynamic>(grid.points(), 0.8, zeno_policy::resolve, 2000, 40, 1, none);
+  const auto two =
+      return_number_sweep<double, mpfr_dynamic>(grid.points(), 0.8, zeno_policy::resolve, 2000, 40, 2, none);
   ASSERT_EQ(one.size(), two.size());
   int converged = 0;
   for (std::size_t i = 0; i < one.size(); ++i) {
@@ -258,9 +260,9 @@ TEST(ReturnNumber, SweepDoesNotDependOnThreads) {
   }
   EXPECT_GT(converged, 0);
   EXPECT_LT(converged, 24);
-  EXPECT_THROW(
-      (return_number_sweep<double, quad>(linear_grid<double>{1.0, 1.5, 3}, 0.8, zeno_policy::resolve, 10, 0, 1, none)),
-      error);
+  EXPECT_THROW((return_number_sweep<double, quad>(std::vector<double>{1.0, 1.25, 1.5}, 0.8, zeno_policy::resolve, 10, 0,
+                                                  1, none)),
+               error);
 }
 
 }  // namespace

@@ -8,6 +8,14 @@ foreach(page ${PROJECT_SOURCE_DIR}/README.md ${chatter_doc_pages})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/transcripts_test.sh $<TARGET_FILE:chatter_cli> ${page}
                    $<TARGET_FILE:example_orbit>)
   set_tests_properties(docs.transcripts.${name} PROPERTIES LABELS docs TIMEOUT 60)
+  if(name STREQUAL "python")
+    # Its transcripts import the module from the build tree.
+    if(TARGET chatter_python)
+      set_tests_properties(docs.transcripts.python PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+    else()
+      set_tests_properties(docs.transcripts.python PROPERTIES DISABLED ON)
+    endif()
+  endif()
 endforeach()
 add_test(NAME docs.transcripts_checker
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/transcripts_selftest.sh $<TARGET_FILE:chatter_cli>)

@@ -185,27 +185,40 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, zeno_pol
   return out;
 }
 
-// The return number over a kappa grid (every kappa > 1) on `threads` threads, results by grid
-// index (bit-identical for any thread count); progress(done, total) after each kappa.
+// The return number at each kappa (every kappa > 1) on `threads` threads, results by index
+// (bit-identical for any thread count); progress(done, total) after each kappa.
 // high_digits10 sets a run-time High precision (mpfr_dynamic) in every worker thread.
 template <real_number Low, real_number High, class Progress>
-std::vector<return_number_result<Low>> return_number_sweep(const linear_grid<Low>& kappa, const Low& r,
+std::vector<return_number_result<Low>> return_number_sweep(const std::vector<Low>& kappa, const Low& r,
                                                            zeno_policy policy, std::int64_t max_return,
                                                            unsigned high_digits10, unsigned threads,
                                                            Progress&& progress) {
-  if (!(kappa.first > Low(1))) throw error("return number: every kappa must be > 1 (a detachment phase)");
+  for (const Low& k : kappa) {
+    if (!(k > Low(1))) throw error("return number: every kappa must be > 1 (a detachment phase)");
+  }
   if (!parameters<Low>::valid_r(r)) throw error(std::string("return number: ") + parameters<Low>::r_rule);
   require_accumulation_points(policy, "return number");
   const precision_scope<High> caller(high_digits10);
-  std::vector<return_number_result<Low>> results(static_cast<std::size_t>(kappa.n));
+  const auto n = static_cast<std::int64_t>(kappa.size());
+  std::vector<return_number_result<Low>> results(kappa.size());
   parallel_for(
-      kappa.n, threads,
+      n, threads,
       [&](std::int64_t i) {
         const precision_scope<High> worker(high_digits10);
-        results[static_cast<std::size_t>(i)] = return_number<Low, High>(kappa[i], r, policy, max_return);
+        const auto k = static_cast<std::size_t>(i);
+        results[k] = return_number<Low, High>(kappa[k], r, policy, max_return);
       },
-      [&](std::int64_t done) { progress(done, kappa.n); });
+      [&](std::int64_t done) { progress(done, n); });
   return results;
+}
+
+// Bytes the low orbits of a sweep keep at once: an orbit of up to R_max + 1 states in each of
+// min(points, threads) threads. Sweeps keep them within max_kept_orbit_bytes.
+inline constexpr double max_kept_orbit_bytes = 2.0 * (1 << 30);
+template <real_number Low>
+double return_number_kept_bytes(std::int64_t points, unsigned threads, std::int64_t max_return) {
+  const double orbits = static_cast<double>(std::min<std::int64_t>(points, threads));
+  return orbits * static_cast<double>(max_return + 1) * static_cast<double>(sizeof(impact_state<Low>));
 }
 
 }  // namespace chatter
