@@ -17,15 +17,28 @@ mpmath.mpf at the precision's bits (decimal strings where mpmath is missing), ne
     '1.223468'
 """
 
-from ._chatter import ImpactMap, Orbit, ReturnNumbers, StepResult, Threshold, kappa_hat, orbit, return_number
+from ._chatter import (
+    ImpactMap,
+    LambdaMap,
+    Orbit,
+    ReturnNumbers,
+    StepResult,
+    Threshold,
+    kappa_hat,
+    lambda_map,
+    orbit,
+    return_number,
+)
 
 __all__ = [
     "ImpactMap",
+    "LambdaMap",
     "Orbit",
     "ReturnNumbers",
     "StepResult",
     "Threshold",
     "kappa_hat",
+    "lambda_map",
     "orbit",
     "return_number",
 ]

@@ -116,3 +116,18 @@ class ReturnNumbers:
 def return_number(
     kappa: Reals, r: Real, *, precision: str = "double,quad", max_impacts: int = 10000, threads: int = 0
 ) -> ReturnNumbers: ...
+
+class LambdaMap:
+    """The lambda-map at r, as the CLI's 'lambda' columns."""
+
+    r: float
+    lambda_inf: float
+    theta_inf: float
+    lam: Union[float, npt.NDArray[np.float64], None]
+    f: Union[float, npt.NDArray[np.float64], None]
+    theta: Union[float, npt.NDArray[np.float64], None]
+    kappa: float | None
+    tau_d: float | None
+    coefficient: float | None
+
+def lambda_map(r: Real, *, lam: Reals | None = None, kappa: Real | None = None) -> LambdaMap: ...

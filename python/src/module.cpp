@@ -35,4 +35,5 @@ PYBIND11_MODULE(_chatter, m) {
   chatter::python::bind_orbit(m);
   chatter::python::bind_threshold(m);
   chatter::python::bind_return_number(m);
+  chatter::python::bind_lambda(m);
 }
