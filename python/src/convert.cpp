@@ -41,6 +41,11 @@ py::object high_precision_number(const std::string& decimal, int bits) {
   return x;
 }
 
+void check_signals() {
+  const py::gil_scoped_acquire hold;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 py::object event_column(const std::vector<event>& events, const std::vector<py::ssize_t>& shape, bool scalar) {
   if (scalar) return py::str(std::string(to_string(events.front())));
   constexpr std::size_t width = 12;  // "accumulation"

@@ -82,6 +82,11 @@ std::string value_text(const Real& x) {
   }
 }
 
+// Called every so many steps from a loop that runs without the GIL: takes it for a moment and
+// raises KeyboardInterrupt (or what a signal handler raised) where Ctrl-C was pressed.
+void check_signals();
+inline constexpr std::int64_t signal_check_interval = 1 << 16;
+
 // Event names as a numpy array of fixed-width strings (dtype <U12) of the given shape, or a str.
 py::object event_column(const std::vector<event>& events, const std::vector<py::ssize_t>& shape, bool scalar);
 

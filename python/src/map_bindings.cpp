@@ -44,6 +44,7 @@ class typed_map {
         w_out[i] = s.state.w;
         time_out[i] = s.flight_time;
         events[i] = s.what;
+        if ((i + 1) % signal_check_interval == 0) check_signals();
       }
     }
     return {real_column(tau_out, b.shape, b.scalar), real_column(w_out, b.shape, b.scalar),

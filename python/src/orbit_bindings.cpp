@@ -15,8 +15,9 @@ struct orbit_columns {
   std::string last;        // the event of the last step (rest, escape or stuck where it ended early)
 };
 
-// n at most this in memory: 10^9 rows take about 90 GB.
-constexpr std::int64_t max_orbit_rows = 1000000000;
+// n at most this: a row takes 81 bytes in double (three float64 columns, tail_impacts, a <U12
+// event and the event while it runs), so 10^8 rows take 8 GB.
+constexpr std::int64_t max_orbit_rows = 100000000;
 
 // A column of n + 1 reals: written in place into a float64 array in double, kept as Real beyond.
 template <real_number Real>
@@ -81,6 +82,7 @@ orbit_columns run_orbit(const py::handle& kappa, const py::handle& r, const py::
       times.set(j, s.flight_time);
       tail[j] = s.tail_impacts;
       events[static_cast<std::size_t>(j)] = s.what;
+      if (j % signal_check_interval == 0) check_signals();
     });
   }
   const std::int64_t rows = end.steps + 1;
@@ -130,7 +132,7 @@ void bind_orbit(py::module_& m) {
         "P^-1 with inverse=True, on the reduced phase (iterate_periodic), as the CLI's 'orbit'. Returns an Orbit "
         "whose arrays have the CLI's columns n, tau, w, flight_time, event, tail_impacts (float64 in double, "
         "mpmath.mpf beyond it). kappa, r, tau, w: floats (exact) or decimal strings (read in the precision); n "
-        "from 1 to 10^9. The GIL is released while the orbit runs.");
+        "from 1 to 10^8 (the arrays take 81 bytes per row in double). The GIL is released while the orbit runs.");
 }
 
 }  // namespace chatter::python

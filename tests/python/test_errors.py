@@ -53,7 +53,7 @@ def test_bad_options_say_what_the_cli_says():
 
 
 def test_bad_counts():
-    with pytest.raises(ValueError, match=r"^n: '0' is not a whole number from 1 to 1000000000$"):
+    with pytest.raises(ValueError, match=r"^n: '0' is not a whole number from 1 to 100000000$"):
         chatter.orbit(1.8, 0.8, n=0)
     with pytest.raises(ValueError, match=r"^n: '1.5' is not a whole number"):
         chatter.orbit(1.8, 0.8, n=1.5)

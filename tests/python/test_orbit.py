@@ -51,3 +51,17 @@ def test_a_long_orbit_is_one_array_per_column():
     o = chatter.orbit(1.8, 0.8, n=10**5)
     assert o.tau.base is not None or o.tau.flags["OWNDATA"]  # a view of the one buffer, or the buffer
     assert o.tau.shape == (10**5 + 1,)
+
+
+def test_ctrl_c_interrupts_a_long_orbit():
+    # SIGINT from a timer thread while the orbit runs without the GIL: KeyboardInterrupt, promptly.
+    import os
+    import signal
+    import threading
+    import time
+
+    threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        chatter.orbit(1.8, 0.8, n=2 * 10**7)  # about 4 s uninterrupted
+    assert time.monotonic() - start < 2
