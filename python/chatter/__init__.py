@@ -18,27 +18,35 @@ mpmath.mpf at the precision's bits (decimal strings where mpmath is missing), ne
 """
 
 from ._chatter import (
+    Diagram,
     ImpactMap,
     LambdaMap,
     Orbit,
     ReturnNumbers,
+    Simulation,
     StepResult,
     Threshold,
+    bifurcation,
     kappa_hat,
     lambda_map,
     orbit,
     return_number,
+    simulate,
 )
 
 __all__ = [
+    "Diagram",
     "ImpactMap",
     "LambdaMap",
     "Orbit",
     "ReturnNumbers",
+    "Simulation",
     "StepResult",
     "Threshold",
+    "bifurcation",
     "kappa_hat",
     "lambda_map",
     "orbit",
     "return_number",
+    "simulate",
 ]

@@ -11,6 +11,8 @@ void bind_orbit(pybind11::module_& m);
 void bind_threshold(pybind11::module_& m);
 void bind_return_number(pybind11::module_& m);
 void bind_lambda(pybind11::module_& m);
+void bind_simulate(pybind11::module_& m);
+void bind_bifurcation(pybind11::module_& m);
 
 // The precision keyword: the names of the CLI's --precision (forms: where mpfr:D and auto apply).
 precision_choice precision_argument(const pybind11::handle& value, precision_forms forms = {});

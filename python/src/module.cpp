@@ -36,4 +36,6 @@ PYBIND11_MODULE(_chatter, m) {
   chatter::python::bind_threshold(m);
   chatter::python::bind_return_number(m);
   chatter::python::bind_lambda(m);
+  chatter::python::bind_simulate(m);
+  chatter::python::bind_bifurcation(m);
 }

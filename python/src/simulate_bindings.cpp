@@ -1,0 +1,253 @@
+// simulate(): the motion in time as the CLI's 'simulate' computes it (double only, as there), its
+// time series and impacts table as numpy columns, the counts of --summary and the intervals of
+// --intervals.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "batch.hpp"
+#include "bindings.hpp"
+#include "chatter/analysis/event_intervals.hpp"
+#include "chatter/time/moreau.hpp"
+#include "chatter/time/motion.hpp"
+#include "convert.hpp"
+
+namespace chatter::python {
+namespace {
+
+// The CLI's footer, so that help(chatter.simulate) says what --help says.
+constexpr const char* simulate_doc =
+    "The motion in time from the gap x0 and relative velocity v0 at t0 over t_end excitation periods, as the "
+    "CLI's 'simulate' (double precision, as there): method='event' is the exact event-driven motion with "
+    "accumulation points under zeno ('resolve', 'stall' or 'underflow'); method='moreau' is Moreau's "
+    "time-stepping with step h (periods).\n\n"
+    "Arguments as the CLI's options: kappa >= 0, 0 < r < 1, t_end > 0, x0 in [0, 1e12], v0 in [-1e6, 1e6], "
+    "h > 0 (and t_end / h at most 1e11 steps), samples from 1 to 1e8; floats are exact, decimal strings are "
+    "read as the CLI reads them. zeno other than 'resolve' needs method='event'; h other than 1e-4 needs "
+    "method='moreau'. A bad argument raises ValueError with the CLI's message.\n\n"
+    "Returns a Simulation:\n"
+    "  time series (samples + 1 rows as the CLI writes them; float64): t (periods), gap (xi), velocity (w), "
+    "table, ball (ball = gap + table), dimensionless;\n"
+    "  impacts table (as --impacts): impact_n (int64), impact_tau (impact phase, absolute), impact_w "
+    "(post-impact velocity), impact_event (str), impact_detail (int64: tail impacts of an accumulation; steps "
+    "of a Moreau contact phase);\n"
+    "  counts (as --summary): steps, impacts, contact_phases, accumulations and last (event only, else None);\n"
+    "  event_times: the accumulation points (event) or starts of contact phases (moreau), and intervals (as "
+    "--intervals): (D, count) pairs in increasing D for the intervals between successive event_times, each "
+    "rounded to 0.1 period.\n\n"
+    "The GIL is released while the motion runs.";
+
+struct simulation {
+  py::object t, gap, velocity, table, ball;
+  py::object impact_n, impact_tau, impact_w, impact_event, impact_detail;
+  std::int64_t steps = 0, impacts = 0, contact_phases = 0;
+  py::object accumulations = py::none(), last = py::none();
+  py::object event_times;
+  std::vector<std::pair<double, std::int64_t>> intervals;
+};
+
+// What the run leaves before it becomes Python objects (filled with the GIL released).
+struct run_rows {
+  std::vector<double> t, gap, velocity, table, ball;
+  std::vector<std::int64_t> n, detail;
+  std::vector<double> tau, w;
+  std::vector<std::string> what;
+  std::vector<double> event_times;
+
+  void sample(double time, double g, double v, double tb) {
+    t.push_back(time);
+    gap.push_back(g);
+    velocity.push_back(v);
+    table.push_back(tb);
+    ball.push_back(g + tb);
+  }
+  void impact(double time, double velocity_after, std::string_view name, std::int64_t d) {
+    n.push_back(static_cast<std::int64_t>(n.size()) + 1);
+    tau.push_back(time);
+    w.push_back(velocity_after);
+    what.emplace_back(name);
+    detail.push_back(d);
+  }
+};
+
+struct run_counts {
+  std::int64_t steps = 0, impacts = 0, contact_phases = 0, accumulations = 0;
+  event last = event::flight;
+};
+
+py::array_t<double> float_column(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+py::array_t<std::int64_t> int_column(const std::vector<std::int64_t>& v) {
+  py::array_t<std::int64_t> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+// Names as fixed-width strings (<U12, as the event columns elsewhere in the module).
+py::array name_column(const std::vector<std::string>& names) {
+  constexpr std::size_t width = 12;  // "accumulation"
+  py::array a(py::dtype("<U" + std::to_string(width)),
+              std::vector<py::ssize_t>{static_cast<py::ssize_t>(names.size())});
+  auto* cells = static_cast<char32_t*>(a.mutable_data());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t k = 0; k < width; ++k) {
+      cells[i * width + k] = k < names[i].size() ? char32_t(names[i][k]) : U'\0';
+    }
+  }
+  return a;
+}
+
+run_counts run_event(const parameters<double>& p, zeno_policy policy, double t0, double t_end, double x0, double v0,
+                     std::int64_t samples, run_rows& rows) {
+  const zeno_map<double> z{impact_map<double>{p}, policy};
+  motion<double> m{p};
+  std::int64_t n = 0;
+  const simulation_counts<double> c =
+      simulate_events(m, z, t0, x0, v0, t0 + t_end, [&](const impact_state<double>&, const step_result<double>& s) {
+        ++n;
+        rows.impact(s.state.tau, s.state.w, to_string(s.what), s.tail_impacts);
+        if (s.what == event::accumulation) rows.event_times.push_back(s.state.tau);
+      });
+  for (const motion_sample<double>& s : m.sample(samples, t0 + t_end)) rows.sample(s.t, s.gap, s.velocity, s.table);
+  return {n, c.impacts, c.contact_phases, c.accumulations, c.last};
+}
+
+run_counts run_moreau(const parameters<double>& p, double h, double t0, double x0, double v0, std::int64_t samples,
+                      std::int64_t steps, run_rows& rows) {
+  const moreau_scheme<double> scheme(p, h, t0);
+  moreau_bookkeeping<double> book;
+  const std::int64_t stride = std::max<std::int64_t>(1, steps / samples);
+  rows.sample(t0, x0, v0, table_position(p.kappa(), t0));
+  std::int64_t contact_start = 0;
+  std::int64_t previous_run = 0;
+  scheme.run({0, x0, v0}, steps, [&](const moreau_state<double>& s) {
+    if (book.record(s)) {
+      rows.impact(scheme.time(s.k), s.velocity, "impact", 1);
+      contact_start = s.k;
+    }
+    if (book.run == 0 && previous_run >= 2) {
+      rows.impact(scheme.time(contact_start), 0, "contact", previous_run);
+      rows.event_times.push_back(scheme.time(contact_start));
+    }
+    previous_run = book.run;
+    if (s.k % stride == 0) {
+      const double t = scheme.time(s.k);
+      rows.sample(t, s.gap, s.velocity, table_position(p.kappa(), t));
+    }
+  });
+  if (book.run >= 2) {  // a contact phase still going at the end
+    rows.impact(scheme.time(contact_start), 0, "contact", book.run);
+    rows.event_times.push_back(scheme.time(contact_start));
+  }
+  return {steps, book.impacts, book.contact_phases, 0, event::flight};
+}
+
+bool positive(double x) { return x > 0; }
+
+simulation simulate(const py::handle& kappa, const py::handle& r, const py::handle& t_end_value,
+                    const py::handle& t0_value, const py::handle& x0_value, const py::handle& v0_value,
+                    const py::handle& method_value, const py::handle& h_value, const py::handle& zeno_value,
+                    const py::handle& samples_value) {
+  const bool moreau = parse_choice("method", argument_text(method_value), {"event", "moreau"}) == 1;
+  const zeno_policy policy = parse_zeno_policy("zeno", argument_text(zeno_value));
+  // The CLI rejects an option its method does not use; here that is one that differs from its default.
+  if (moreau && policy != zeno_policy::resolve) {
+    throw error("zeno: accumulation points are resolved by method='event' only");
+  }
+  const parameters<double> p(
+      checked_argument<double>("kappa", kappa, parameters<double>::valid_kappa, parameters<double>::kappa_rule),
+      checked_argument<double>("r", r, parameters<double>::valid_r, parameters<double>::r_rule));
+  const double t_end = checked_argument<double>("t_end", t_end_value, positive, "must be > 0");
+  // Beyond these a flight spans more than 1e6 periods, where double cannot resolve the phase.
+  const std::string x0_text = argument_text(x0_value);
+  const double x0 = checked_argument<double>(
+      "x0", x0_value, [&](double x) { return x >= 0 && x <= 1e12 && !is_negative_decimal(x0_text); },
+      "the initial gap must lie in [0, 1e12]");
+  const double v0 = checked_argument<double>(
+      "v0", v0_value, [](double v) { return std::abs(v) <= 1e6; }, "the initial velocity must lie in [-1e6, 1e6]");
+  const double t0 = real_argument<double>("t0", t0_value);
+  const double h = checked_argument<double>("h", h_value, positive, "must be > 0");
+  if (!moreau && h != 1e-4) throw error("h: the time step belongs to method='moreau'; method='event' has no step");
+  const std::int64_t samples = whole_argument("samples", samples_value, 1, 100000000);
+  std::int64_t steps = 0;
+  if (moreau) {
+    const double steps_wanted = std::ceil(t_end / h);
+    if (steps_wanted > 1e11) {
+      throw error("t_end / h = " + format_real(steps_wanted) + " steps: more than the limit of 1e11");
+    }
+    steps = static_cast<std::int64_t>(steps_wanted);
+  }
+  run_rows rows;
+  run_counts c;
+  {
+    const py::gil_scoped_release free;
+    c = moreau ? run_moreau(p, h, t0, x0, v0, samples, steps, rows)
+               : run_event(p, policy, t0, t_end, x0, v0, samples, rows);
+  }
+  simulation out;
+  out.t = float_column(rows.t);
+  out.gap = float_column(rows.gap);
+  out.velocity = float_column(rows.velocity);
+  out.table = float_column(rows.table);
+  out.ball = float_column(rows.ball);
+  out.impact_n = int_column(rows.n);
+  out.impact_tau = float_column(rows.tau);
+  out.impact_w = float_column(rows.w);
+  out.impact_event = name_column(rows.what);
+  out.impact_detail = int_column(rows.detail);
+  out.steps = c.steps;
+  out.impacts = c.impacts;
+  out.contact_phases = c.contact_phases;
+  if (!moreau) {
+    out.accumulations = py::int_(c.accumulations);
+    out.last = py::str(std::string(to_string(c.last)));
+  }
+  out.event_times = float_column(rows.event_times);
+  constexpr double resolution = 0.1;  // periods, as the CLI's --intervals
+  for (const auto& [k, count] : interval_counts(rows.event_times, resolution)) {
+    out.intervals.emplace_back(static_cast<double>(k) * resolution, count);
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_simulate(py::module_& m) {
+  py::class_<simulation>(m, "Simulation",
+                         "The motion in time: the time series, the impacts table, the counts and the intervals "
+                         "of the CLI's 'simulate' (see help(chatter.simulate)).")
+      .def_readonly("t", &simulation::t, "sample times (periods)")
+      .def_readonly("gap", &simulation::gap, "the gap xi >= 0 between ball and table")
+      .def_readonly("velocity", &simulation::velocity, "the relative velocity w")
+      .def_readonly("table", &simulation::table, "the table's position -(kappa / 2 pi^2) sin 2 pi t")
+      .def_readonly("ball", &simulation::ball, "the ball's height, gap + table")
+      .def_readonly("impact_n", &simulation::impact_n, "the impacts table's row number n, from 1")
+      .def_readonly("impact_tau", &simulation::impact_tau, "the impact's phase (absolute time, periods)")
+      .def_readonly("impact_w", &simulation::impact_w, "the post-impact velocity (0 for a contact phase)")
+      .def_readonly("impact_event", &simulation::impact_event,
+                    "the step's event (event: as the CLI's 'event' column; moreau: impact or contact)")
+      .def_readonly("impact_detail", &simulation::impact_detail,
+                    "tail impacts of an accumulation (event); steps of a contact phase (moreau)")
+      .def_readonly("steps", &simulation::steps, "steps of P (event) or time steps (moreau)")
+      .def_readonly("impacts", &simulation::impacts, "impacts")
+      .def_readonly("contact_phases", &simulation::contact_phases, "contact phases")
+      .def_readonly("accumulations", &simulation::accumulations, "accumulation points (event; None for moreau)")
+      .def_readonly("last", &simulation::last, "the event of the last step (event; None for moreau)")
+      .def_readonly("event_times", &simulation::event_times,
+                    "accumulation points (event) or starts of contact phases (moreau)")
+      .def_readonly("intervals", &simulation::intervals,
+                    "(D, count) for each interval D between successive event_times, rounded to 0.1 period, "
+                    "in increasing D");
+  m.def("simulate", &simulate, py::arg("kappa"), py::arg("r"), py::arg("t_end"), py::kw_only(), py::arg("t0") = 0.0,
+        py::arg("x0") = 0.0, py::arg("v0") = 0.0, py::arg("method") = "event", py::arg("h") = 1e-4,
+        py::arg("zeno") = "resolve", py::arg("samples") = 2000, simulate_doc);
+}
+
+}  // namespace chatter::python
