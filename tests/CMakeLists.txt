@@ -49,4 +49,10 @@ if(TARGET chatter_python)
     set_tests_properties(python.${name} PROPERTIES LABELS python
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CHATTER_CLI=$<TARGET_FILE:chatter_cli>")
   endforeach()
+  # The examples that draw figures: each writes its PNG into a temporary folder, checked there.
+  add_test(NAME python.example.fig5
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_example.py
+                   ${PROJECT_SOURCE_DIR}/examples/python/fig5_brute_force.py 1000 600)
+  set_tests_properties(python.example.fig5 PROPERTIES LABELS python TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
