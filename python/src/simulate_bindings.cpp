@@ -8,7 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "batch.hpp"
+#include <pybind11/stl.h>  // intervals: a list of (D, count)
+
 #include "bindings.hpp"
 #include "chatter/analysis/event_intervals.hpp"
 #include "chatter/time/moreau.hpp"
