@@ -30,9 +30,11 @@ class typed_map {
     const std::vector<Real>& ws = b.values[1];
     for (std::size_t i = 0; i < n; ++i) {
       if (!is_finite(taus[i])) parse_option<Real>(element_name("tau", b.scalar, i), format_real(taus[i]));
-      check_argument<Real>(
-          element_name("w", b.scalar, i), value_text(ws[i]), ws[i],
-          [](const Real& v) { return is_finite(v) && !(v < Real(0)); }, velocity_rule);
+      // The message's name and text only for a bad velocity: forming them costs more than the step.
+      const auto valid = [](const Real& v) { return is_finite(v) && !(v < Real(0)); };
+      if (!valid(ws[i])) {
+        check_argument<Real>(element_name("w", b.scalar, i), value_text(ws[i]), ws[i], valid, velocity_rule);
+      }
     }
     std::vector<Real> tau_out(n), w_out(n), time_out(n);
     std::vector<event> events(n);
