@@ -84,7 +84,7 @@ std::vector<double> kappa_values(const py::handle& value) {
   out = b.values.front();
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (!valid(out[i])) {
-      throw error(element_name("kappa", b.scalar, i) + " '" + format_real(out[i]) + "': " + std::string(rule));
+      throw error(element_name("kappa", b.scalar, i) + " '" + value_text(out[i]) + "': " + std::string(rule));
     }
   }
   return out;

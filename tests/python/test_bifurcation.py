@@ -97,7 +97,7 @@ def test_bad_arguments_say_what_the_cli_says(grid, options):
 
 
 def test_bad_values_and_lists():
-    with pytest.raises(ValueError, match=r"^kappa\[1\] '-1': kappa must be finite and >= 0$"):
+    with pytest.raises(ValueError, match=r"^kappa\[1\] '-1.0': kappa must be finite and >= 0$"):
         chatter.bifurcation([1.0, -1.0], 0.8)
     with pytest.raises(ValueError, match=r"^kappa\[0\] 'nan'"):
         chatter.bifurcation(np.array([np.nan]), 0.8)
