@@ -9,8 +9,8 @@
 // back through chatter.bifurcation(...).tau0, w0.
 //
 // Both write into fresh columns on every iteration, as a call from Python does: on this machine
-// the first touch of fresh memory costs about 1.5 ms per MB (page faults in the VM), as much as a
-// few steps of P per row.
+// the first touch of fresh memory costs about 2.5 ms per MB (page faults in the VM), which for the
+// 48 bytes of a <U12 event string is about 120 ns a row, some 40 % of a step of P.
 //
 // Run: build/bin/bench_python_baseline --benchmark_repetitions=5
 #include <cstdint>

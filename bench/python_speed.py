@@ -7,7 +7,8 @@
     process, which keeps no columns);
 (b) ImpactMap(1.8, 0.8).forward(tau, w) on 10^6 states against forward_random_states, one step of P
     on each of the same states (brute_force_initial_condition, seed 1, w0_max 5; read here through
-    chatter.bifurcation(...).tau0, w0).
+    chatter.bifurcation(...).tau0, w0), in one call and in 10 calls of 10^5 states; and what numpy
+    takes to fill a fresh event column (<U12) of 10^6 rows.
 
 Usage: /usr/bin/python3 bench/python_speed.py [BUILD_DIR]   (default: build; a Release build with
 the Python module and the benchmarks). The target is a ratio within 1.3.
@@ -17,6 +18,8 @@ import os
 import subprocess
 import sys
 import time
+
+import numpy as np
 
 build = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build")
 sys.path.insert(0, os.path.join(build, "python"))
@@ -59,13 +62,20 @@ def main():
     python_orbit = best_of(lambda: chatter.orbit(1.8, 0.8, 0.0, 1.0, n=N))
     cli_orbit = best_of(lambda: subprocess.run(cli, capture_output=True, check=True))
     python_forward = best_of(lambda: P.forward(tau, w))
+    # The same states in 10 calls of 10^5: the columns come from memory the allocator reuses.
+    chunks = [(tau[i:i + N // 10], w[i:i + N // 10]) for i in range(0, N, N // 10)]
+    python_chunked = best_of(lambda: [P.forward(t, v) for t, v in chunks])
+    # What the event column alone costs: N strings of dtype <U12 (48 bytes each) in fresh memory.
+    events = best_of(lambda: np.full(N, "flight", dtype="U12"))
     cpp = benchmark_cases()
 
     print(f"(a) orbit, 10^6 steps: Python {python_orbit * 1e3:.0f} ms, C++ loop {cpp['orbit_resolve'] * 1e3:.0f} ms "
           f"(ratio {python_orbit / cpp['orbit_resolve']:.2f}), CLI --summary {cli_orbit * 1e3:.0f} ms "
           f"(ratio {python_orbit / cli_orbit:.2f})")
     print(f"(b) forward on 10^6 states: Python {python_forward * 1e3:.0f} ms, C++ loop "
-          f"{cpp['forward_random_states'] * 1e3:.0f} ms (ratio {python_forward / cpp['forward_random_states']:.2f})")
+          f"{cpp['forward_random_states'] * 1e3:.0f} ms (ratio {python_forward / cpp['forward_random_states']:.2f}); "
+          f"in 10 calls of 10^5 {python_chunked * 1e3:.0f} ms (ratio "
+          f"{python_chunked / cpp['forward_random_states']:.2f}); a fresh <U12 column of 10^6: {events * 1e3:.0f} ms")
 
 
 if __name__ == "__main__":
