@@ -32,7 +32,6 @@ pybind11_add_module(chatter_python MODULE
   src/threshold_bindings.cpp
   src/return_number_bindings.cpp
   src/lambda_bindings.cpp
-
   src/simulate_bindings.cpp
   src/bifurcation_bindings.cpp)
 set_target_properties(chatter_python PROPERTIES OUTPUT_NAME _chatter LIBRARY_OUTPUT_DIRECTORY ${package_dir})
