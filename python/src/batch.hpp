@@ -39,6 +39,54 @@ std::string element_name(std::string_view name, bool scalar, std::size_t i);
 template <real_number Real>
 py::object real_column(const std::vector<Real>& values, const std::vector<py::ssize_t>& shape, bool scalar);
 
+// A result column filled without the GIL: written in place into a float64 array of the given
+// shape in double (no second copy), kept as Real beyond and converted at the end.
+template <real_number Real>
+class real_rows {
+ public:
+  explicit real_rows(const std::vector<py::ssize_t>& shape) : shape_(shape) {
+    py::ssize_t n = 1;
+    for (py::ssize_t extent : shape) n *= extent;
+    if constexpr (std::is_same_v<Real, double>) {
+      array_ = py::array_t<double>(shape);
+      data_ = array_.mutable_data();
+    } else {
+      values_.resize(static_cast<std::size_t>(n));
+    }
+  }
+  void set(std::size_t i, const Real& x) {
+    if constexpr (std::is_same_v<Real, double>) {
+      data_[i] = x;
+    } else {
+      values_[i] = x;
+    }
+  }
+  // The column (its first element for a scalar result).
+  py::object column(bool scalar) const {
+    if constexpr (std::is_same_v<Real, double>) {
+      if (scalar) return py::float_(data_[0]);
+      return array_;
+    } else {
+      return real_column(values_, shape_, scalar);
+    }
+  }
+  // The first `rows` rows of a one-dimensional column (a view of the array in double).
+  py::object head(std::int64_t rows) const {
+    if constexpr (std::is_same_v<Real, double>) {
+      return array_[py::slice(0, static_cast<py::ssize_t>(rows), 1)];
+    } else {
+      const std::vector<Real> first(values_.begin(), values_.begin() + rows);
+      return real_column(first, {static_cast<py::ssize_t>(rows)}, false);
+    }
+  }
+
+ private:
+  std::vector<py::ssize_t> shape_;
+  py::array_t<double> array_;
+  double* data_ = nullptr;
+  std::vector<Real> values_;
+};
+
 // ------------------------------------------------------------------ implementation
 
 namespace detail {

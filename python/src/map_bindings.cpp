@@ -1,4 +1,5 @@
 // ImpactMap: P and P^-1 on scalars or arrays of states.
+#include <memory>
 #include <variant>
 
 #include "batch.hpp"
@@ -8,9 +9,20 @@
 namespace chatter::python {
 namespace {
 
-// One step of the map for each state: arrays of the states' broadcast shape, or scalars.
+// One step of the map for each state: arrays of the states' broadcast shape, or scalars. The
+// events' names are made when first asked for: as numpy strings they take 48 bytes a state,
+// more memory than the rest of the result.
 struct step_columns {
-  py::object tau, w, flight_time, event;
+  py::object tau, w, flight_time;
+  std::shared_ptr<const std::vector<chatter::event>> events;
+  std::vector<py::ssize_t> shape;
+  bool scalar = true;
+  py::object names = py::none();
+
+  py::object event_names() {
+    if (names.is_none()) names = event_column(*events, shape, scalar);
+    return names;
+  }
 };
 
 template <real_number Real>
@@ -36,21 +48,26 @@ class typed_map {
         check_argument<Real>(element_name("w", b.scalar, i), value_text(ws[i]), ws[i], valid, velocity_rule);
       }
     }
-    std::vector<Real> tau_out(n), w_out(n), time_out(n);
-    std::vector<event> events(n);
+    const std::vector<py::ssize_t> shape = b.scalar ? std::vector<py::ssize_t>{1} : b.shape;
+    real_rows<Real> tau_out(shape), w_out(shape), time_out(shape);
+    auto events = std::make_shared<std::vector<event>>(n);
     {
       const py::gil_scoped_release free;
       for (std::size_t i = 0; i < n; ++i) {
         const step_result<Real> s = map_.step({taus[i], ws[i]}, d);
-        tau_out[i] = s.state.tau;
-        w_out[i] = s.state.w;
-        time_out[i] = s.flight_time;
-        events[i] = s.what;
+        tau_out.set(i, s.state.tau);
+        w_out.set(i, s.state.w);
+        time_out.set(i, s.flight_time);
+        (*events)[i] = s.what;
         if ((i + 1) % signal_check_interval == 0) check_signals();
       }
     }
-    return {real_column(tau_out, b.shape, b.scalar), real_column(w_out, b.shape, b.scalar),
-            real_column(time_out, b.shape, b.scalar), event_column(events, b.shape, b.scalar)};
+    return {tau_out.column(b.scalar),
+            w_out.column(b.scalar),
+            time_out.column(b.scalar),
+            std::move(events),
+            b.shape,
+            b.scalar};
   }
 
  private:
@@ -109,12 +126,13 @@ void bind_map(py::module_& m) {
       .def_readonly("tau", &step_columns::tau, "the next (forward) or previous (backward) impact phase, absolute")
       .def_readonly("w", &step_columns::w, "its post-impact velocity")
       .def_readonly("flight_time", &step_columns::flight_time, "the flight's duration in periods (0 for rest)")
-      .def_readonly("event", &step_columns::event,
-                    "flight, grazing, stick, rest, escape, accumulation, stuck or undecided (as the CLI's 'event')")
-      .def("__repr__", [](const step_columns& s) {
+      .def_property_readonly(
+          "event", &step_columns::event_names,
+          "flight, grazing, stick, rest, escape, accumulation, stuck or undecided (as the CLI's 'event')")
+      .def("__repr__", [](step_columns& s) {
         return "StepResult(tau=" + py::repr(s.tau).cast<std::string>() + ", w=" + py::repr(s.w).cast<std::string>() +
                ", flight_time=" + py::repr(s.flight_time).cast<std::string>() +
-               ", event=" + py::repr(s.event).cast<std::string>() + ")";
+               ", event=" + py::repr(s.event_names()).cast<std::string>() + ")";
       });
   py::class_<python_map>(m, "ImpactMap",
                          "The impact maps P (forward) and P^-1 (backward) at (kappa, r) in one precision.\n\n"

@@ -19,41 +19,6 @@ struct orbit_columns {
 // event and the event while it runs), so 10^8 rows take 8 GB.
 constexpr std::int64_t max_orbit_rows = 100000000;
 
-// A column of n + 1 reals: written in place into a float64 array in double, kept as Real beyond.
-template <real_number Real>
-class real_rows {
- public:
-  explicit real_rows(std::int64_t rows) {
-    if constexpr (std::is_same_v<Real, double>) {
-      array_ = py::array_t<double>(rows);
-      data_ = array_.mutable_data();
-    } else {
-      values_.resize(static_cast<std::size_t>(rows));
-    }
-  }
-  void set(std::int64_t i, const Real& x) {
-    if constexpr (std::is_same_v<Real, double>) {
-      data_[i] = x;
-    } else {
-      values_[static_cast<std::size_t>(i)] = x;
-    }
-  }
-  // The first `rows` rows (a view of the array in double).
-  py::object column(std::int64_t rows) const {
-    if constexpr (std::is_same_v<Real, double>) {
-      return array_[py::slice(0, rows, 1)];
-    } else {
-      std::vector<Real> head(values_.begin(), values_.begin() + rows);
-      return real_column(head, {static_cast<py::ssize_t>(rows)}, false);
-    }
-  }
-
- private:
-  py::array_t<double> array_;
-  double* data_ = nullptr;
-  std::vector<Real> values_;
-};
-
 template <real_number Real>
 orbit_columns run_orbit(const py::handle& kappa, const py::handle& r, const py::handle& tau, const py::handle& w,
                         std::int64_t n, zeno_policy policy, bool inverse) {
@@ -64,7 +29,8 @@ orbit_columns run_orbit(const py::handle& kappa, const py::handle& r, const py::
                               checked_argument<Real>(
                                   "w", w, [](const Real& v) { return !(v < Real(0)); }, velocity_rule)};
   const zeno_map<Real> forward(map, policy);
-  real_rows<Real> taus(n + 1), ws(n + 1), times(n + 1);
+  const std::vector<py::ssize_t> rows_shape{static_cast<py::ssize_t>(n + 1)};
+  real_rows<Real> taus(rows_shape), ws(rows_shape), times(rows_shape);
   py::array_t<std::int64_t> tails(n + 1);
   std::int64_t* tail = tails.mutable_data();
   std::vector<event> events(static_cast<std::size_t>(n + 1));
@@ -77,9 +43,9 @@ orbit_columns run_orbit(const py::handle& kappa, const py::handle& r, const py::
     tail[0] = 0;
     auto step = [&](const impact_state<Real>& x) { return inverse ? map.backward(x) : forward(x); };
     end = iterate_periodic<Real>(step, x0, n, [&](std::int64_t j, const step_result<Real>& s) {
-      taus.set(j, s.state.tau);
-      ws.set(j, s.state.w);
-      times.set(j, s.flight_time);
+      taus.set(static_cast<std::size_t>(j), s.state.tau);
+      ws.set(static_cast<std::size_t>(j), s.state.w);
+      times.set(static_cast<std::size_t>(j), s.flight_time);
       tail[j] = s.tail_impacts;
       events[static_cast<std::size_t>(j)] = s.what;
       if (j % signal_check_interval == 0) check_signals();
@@ -89,9 +55,9 @@ orbit_columns run_orbit(const py::handle& kappa, const py::handle& r, const py::
   events.resize(static_cast<std::size_t>(rows));
   py::array event_names = event_column(events, {static_cast<py::ssize_t>(rows)}, false);
   event_names[py::int_(0)] = py::str("start");
-  return {taus.column(rows),
-          ws.column(rows),
-          times.column(rows),
+  return {taus.head(rows),
+          ws.head(rows),
+          times.head(rows),
           event_names,
           tails[py::slice(0, rows, 1)],
           end.steps,
