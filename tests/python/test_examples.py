@@ -18,3 +18,10 @@ def test_fig12_draws_the_return_numbers(tmp_path):
     out = run_example("fig12_return_numbers.py", png, 60)
     assert png.stat().st_size > 10000
     assert out.startswith(f"{png}: ") and "confirmed by quad" in out
+
+
+def test_the_walkthrough_draws_its_four_figures(tmp_path):
+    out = run_example("walkthrough.py", tmp_path)
+    for name in ["1-motion", "2-orbit", "3-lambda-map", "4-return-numbers"]:
+        assert (tmp_path / f"walkthrough-{name}.png").stat().st_size > 10000, name
+    assert "kappa_hat(0.8) = 1.2234689941404" in out
