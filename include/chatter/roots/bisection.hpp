@@ -61,8 +61,8 @@ struct bisection_result {
 
 struct bisection_settings {
   bisection_midpoint midpoint = bisection_midpoint::arithmetic;
-  int max_evaluations = 0;               // 0: root_search_budget of the tolerance's bits
-  std::function<void(double)> progress;  // optional: the fraction of the expected halvings done
+  int max_evaluations = 0;                    // 0: root_search_budget of the tolerance's bits
+  std::function<void(double)> progress = {};  // optional: the fraction of the expected halvings done
 };
 
 // Halves [lo, hi] (lo < hi) until hi - lo <= 2^-bits max(|lo|, |hi|).
