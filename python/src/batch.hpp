@@ -39,6 +39,15 @@ std::string element_name(std::string_view name, bool scalar, std::size_t i);
 template <real_number Real>
 py::object real_column(const std::vector<Real>& values, const std::vector<py::ssize_t>& shape, bool scalar);
 
+// An integer result column of that shape (a Python int where scalar).
+inline py::object int_column(const std::vector<std::int64_t>& values, const std::vector<py::ssize_t>& shape,
+                             bool scalar) {
+  if (scalar) return py::int_(values.front());
+  py::array_t<std::int64_t> a(shape);
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
 // A result column filled without the GIL: written in place into a float64 array of the given
 // shape in double (no second copy), kept as Real beyond and converted at the end.
 template <real_number Real>

@@ -46,16 +46,22 @@ void check_signals() {
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
-py::object event_column(const std::vector<event>& events, const std::vector<py::ssize_t>& shape, bool scalar) {
-  if (scalar) return py::str(std::string(to_string(events.front())));
+py::object name_column(const std::vector<std::string_view>& names, const std::vector<py::ssize_t>& shape, bool scalar) {
+  if (scalar) return py::str(std::string(names.front()));
   constexpr std::size_t width = 12;  // "accumulation"
   py::array a(py::dtype("<U" + std::to_string(width)), shape);
   auto* cells = static_cast<char32_t*>(a.mutable_data());
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const std::string_view name = to_string(events[i]);
-    for (std::size_t k = 0; k < width; ++k) cells[i * width + k] = k < name.size() ? char32_t(name[k]) : U'\0';
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t k = 0; k < width; ++k) cells[i * width + k] = k < names[i].size() ? char32_t(names[i][k]) : U'\0';
   }
   return a;
+}
+
+py::object event_column(const std::vector<event>& events, const std::vector<py::ssize_t>& shape, bool scalar) {
+  std::vector<std::string_view> names;
+  names.reserve(events.size());
+  for (event e : events) names.push_back(to_string(e));
+  return name_column(names, shape, scalar);
 }
 
 }  // namespace chatter::python

@@ -87,7 +87,9 @@ std::string value_text(const Real& x) {
 void check_signals();
 inline constexpr std::int64_t signal_check_interval = 1 << 16;
 
-// Event names as a numpy array of fixed-width strings (dtype <U12) of the given shape, or a str.
+// Short names (at most 12 characters) as a numpy array of fixed-width strings (dtype <U12) of the
+// given shape, or a str; event names the same way.
+py::object name_column(const std::vector<std::string_view>& names, const std::vector<py::ssize_t>& shape, bool scalar);
 py::object event_column(const std::vector<event>& events, const std::vector<py::ssize_t>& shape, bool scalar);
 
 }  // namespace chatter::python

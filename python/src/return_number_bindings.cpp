@@ -16,17 +16,7 @@ struct return_number_columns {
 
 constexpr const char* lift_off_rule = "every kappa must be > 1 (the return number needs a detachment phase)";
 
-// An integer column (-1 where the CLI leaves the field empty), a str column, a bool column.
-py::object int_column(const std::vector<std::int64_t>& v, const std::vector<py::ssize_t>& shape, bool scalar) {
-  if (scalar) return py::int_(v.front());
-  py::array_t<std::int64_t> a(shape);
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-py::object text_column(const std::vector<std::string>& v, const std::vector<py::ssize_t>& shape, bool scalar) {
-  if (scalar) return py::str(v.front());
-  return py::module_::import("numpy").attr("array")(py::cast(v)).attr("reshape")(py::cast(shape));
-}
+// A bool column (a Python bool where scalar).
 py::object bool_column(const std::vector<bool>& v, const std::vector<py::ssize_t>& shape, bool scalar) {
   if (scalar) return py::bool_(v.front());
   py::array_t<bool> a(shape);
@@ -57,7 +47,7 @@ return_number_columns run_pair(const py::handle& kappa, const py::handle& r, std
                                              [](std::int64_t, std::int64_t) {});
   }
   std::vector<std::int64_t> R, period, R_high, agreed;
-  std::vector<std::string> status, status_high;
+  std::vector<std::string_view> status, status_high;
   std::vector<bool> converged;
   std::vector<Low> tau_inf;
   for (const return_number_result<Low>& x : results) {
@@ -73,9 +63,9 @@ return_number_columns run_pair(const py::handle& kappa, const py::handle& r, std
     agreed.push_back(x.agreed);
   }
   return {real_column(ks, b.shape, b.scalar),      int_column(R, b.shape, b.scalar),
-          text_column(status, b.shape, b.scalar),  bool_column(converged, b.shape, b.scalar),
+          name_column(status, b.shape, b.scalar),  bool_column(converged, b.shape, b.scalar),
           real_column(tau_inf, b.shape, b.scalar), int_column(period, b.shape, b.scalar),
-          int_column(R_high, b.shape, b.scalar),   text_column(status_high, b.shape, b.scalar),
+          int_column(R_high, b.shape, b.scalar),   name_column(status_high, b.shape, b.scalar),
           int_column(agreed, b.shape, b.scalar)};
 }
 

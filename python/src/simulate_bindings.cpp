@@ -10,6 +10,7 @@
 
 #include <pybind11/stl.h>  // intervals: a list of (D, count)
 
+#include "batch.hpp"
 #include "bindings.hpp"
 #include "chatter/analysis/event_intervals.hpp"
 #include "chatter/time/moreau.hpp"
@@ -55,7 +56,7 @@ struct run_rows {
   std::vector<double> t, gap, velocity, table, ball;
   std::vector<std::int64_t> n, detail;
   std::vector<double> tau, w;
-  std::vector<std::string> what;
+  std::vector<std::string_view> what;  // literals and to_string(event): static storage
   std::vector<double> event_times;
 
   void sample(double time, double g, double v, double tb) {
@@ -79,30 +80,12 @@ struct run_counts {
   event last = event::flight;
 };
 
-py::array_t<double> float_column(const std::vector<double>& v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
+// A one-dimensional column of the run's rows.
+py::object float_rows(const std::vector<double>& v) {
+  return real_column(v, {static_cast<py::ssize_t>(v.size())}, false);
 }
-
-py::array_t<std::int64_t> int_column(const std::vector<std::int64_t>& v) {
-  py::array_t<std::int64_t> a(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
-// Names as fixed-width strings (<U12, as the event columns elsewhere in the module).
-py::array name_column(const std::vector<std::string>& names) {
-  constexpr std::size_t width = 12;  // "accumulation"
-  py::array a(py::dtype("<U" + std::to_string(width)),
-              std::vector<py::ssize_t>{static_cast<py::ssize_t>(names.size())});
-  auto* cells = static_cast<char32_t*>(a.mutable_data());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    for (std::size_t k = 0; k < width; ++k) {
-      cells[i * width + k] = k < names[i].size() ? char32_t(names[i][k]) : U'\0';
-    }
-  }
-  return a;
+py::object int_rows(const std::vector<std::int64_t>& v) {
+  return int_column(v, {static_cast<py::ssize_t>(v.size())}, false);
 }
 
 run_counts run_event(const parameters<double>& p, zeno_policy policy, double t0, double t_end, double x0, double v0,
@@ -193,16 +176,16 @@ simulation simulate(const py::handle& kappa, const py::handle& r, const py::hand
                : run_event(p, policy, t0, t_end, x0, v0, samples, rows);
   }
   simulation out;
-  out.t = float_column(rows.t);
-  out.gap = float_column(rows.gap);
-  out.velocity = float_column(rows.velocity);
-  out.table = float_column(rows.table);
-  out.ball = float_column(rows.ball);
-  out.impact_n = int_column(rows.n);
-  out.impact_tau = float_column(rows.tau);
-  out.impact_w = float_column(rows.w);
-  out.impact_event = name_column(rows.what);
-  out.impact_detail = int_column(rows.detail);
+  out.t = float_rows(rows.t);
+  out.gap = float_rows(rows.gap);
+  out.velocity = float_rows(rows.velocity);
+  out.table = float_rows(rows.table);
+  out.ball = float_rows(rows.ball);
+  out.impact_n = int_rows(rows.n);
+  out.impact_tau = float_rows(rows.tau);
+  out.impact_w = float_rows(rows.w);
+  out.impact_event = name_column(rows.what, {static_cast<py::ssize_t>(rows.what.size())}, false);
+  out.impact_detail = int_rows(rows.detail);
   out.steps = c.steps;
   out.impacts = c.impacts;
   out.contact_phases = c.contact_phases;
@@ -210,7 +193,7 @@ simulation simulate(const py::handle& kappa, const py::handle& r, const py::hand
     out.accumulations = py::int_(c.accumulations);
     out.last = py::str(std::string(to_string(c.last)));
   }
-  out.event_times = float_column(rows.event_times);
+  out.event_times = float_rows(rows.event_times);
   constexpr double resolution = 0.1;  // periods, as the CLI's --intervals
   for (const auto& [k, count] : interval_counts(rows.event_times, resolution)) {
     out.intervals.emplace_back(static_cast<double>(k) * resolution, count);

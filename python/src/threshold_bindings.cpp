@@ -31,25 +31,23 @@ threshold_columns run_kappa_hat(const py::handle& r, int digits, const precision
     throw error(element_name("r", b.scalar, static_cast<std::size_t>(e.index())) + ": " + e.what());
   }
   std::vector<Real> below, above;
-  py::list prefixes, shared, evaluations;
+  py::list prefixes;
+  std::vector<std::int64_t> shared, evaluations;
   for (const threshold_bracket<Real>& t : brackets) {
     below.push_back(t.below);
     above.push_back(t.above);
     const decimal_prefix p = common_decimal_prefix(format_real(t.below), format_real(t.above));
     prefixes.append(p.text);
-    shared.append(p.digits);
-    evaluations.append(t.evaluations);
+    shared.push_back(p.digits);
+    evaluations.push_back(t.evaluations);
   }
-  auto column = [&](const py::list& values, const char* dtype) -> py::object {
-    if (b.scalar) return values[0];
-    return py::module_::import("numpy").attr("array")(values, dtype).attr("reshape")(py::cast(b.shape));
-  };
-  return {real_column(rs, b.shape, b.scalar),
-          column(prefixes, "object"),
-          column(shared, "int64"),
-          real_column(below, b.shape, b.scalar),
-          real_column(above, b.shape, b.scalar),
-          column(evaluations, "int64")};
+  // The prefixes as an object array of str: their lengths vary with the digits.
+  const py::object prefix_column =
+      b.scalar ? py::object(prefixes[0])
+               : py::module_::import("numpy").attr("array")(prefixes, "object").attr("reshape")(py::cast(b.shape));
+  return {real_column(rs, b.shape, b.scalar),    prefix_column,
+          int_column(shared, b.shape, b.scalar), real_column(below, b.shape, b.scalar),
+          real_column(above, b.shape, b.scalar), int_column(evaluations, b.shape, b.scalar)};
 }
 
 threshold_columns kappa_hat(const py::handle& r, const py::handle& precision, const py::handle& digits,
