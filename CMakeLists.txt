@@ -68,6 +68,8 @@ add_library(chatter
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
   src/io/argument_text.cpp
+  src/io/curve_text.cpp
+  src/io/units_text.cpp
   src/io/precision_text.cpp
   src/io/real_text.cpp
   src/io/state_text.cpp

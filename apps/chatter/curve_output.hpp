@@ -8,30 +8,14 @@
 #include <fmt/format.h>
 
 #include "chatter/analysis/curve_tracker.hpp"
+#include "chatter/io/curve_text.hpp"
 #include "chatter/io/real_text.hpp"
 #include "chatter/plot/figure.hpp"
 
 namespace chatter::cli {
 
-struct curve_options {
-  std::string w_max = "1.5";
-  std::string w_min = "0";
-  std::string step = "2e-3";
-  std::string phase_from = "0";
-  std::string phase_span = "1";
-};
-
-void add_curve_options(CLI::App& app, curve_options& o, const char* w_max_default);
-
-// The view and tracking settings from the option texts, checked.
-struct curve_setup {
-  curve_view view;
-  tracking_settings tracking;
-  double phase_from;  // the figure: phases [phase_from, phase_from + phase_span), w in [w_min, view.w_max]
-  double phase_span;
-  double w_min;
-};
-curve_setup parse_curve_options(const curve_options& o);
+// The options of curve_option_text (the library checks them: parse_curve_options).
+void add_curve_options(CLI::App& app, curve_option_text& o, const char* w_max_default);
 
 // Appends "prefix,branch,s,tau,phase,w" rows; prefix may be empty (then no leading comma).
 template <real_number Real>

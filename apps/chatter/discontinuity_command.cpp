@@ -44,7 +44,7 @@ void run_discontinuity(const discontinuity_options& o, std::ostream& out) {
   with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
     if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the sets need a lift-off phase, kappa > 1");
-    const curve_setup setup = parse_curve_options(o.curve);
+    const curve_setup setup = parse_curve_options(o.curve, argument_style::option);
     std::unique_ptr<output_file> crossing_file = open_output(o.crossings);
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     const impact_map<Real> map(p);

@@ -16,7 +16,7 @@ struct discontinuity_options {
   int k_f = 0;  // 0: as k
   std::string sets = "BF";
   int manifold_levels = 0;
-  curve_options curve;
+  curve_option_text curve;
   std::string precision = "double";
   int threads = 0;
   std::string crossings;

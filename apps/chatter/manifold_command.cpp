@@ -12,17 +12,6 @@
 #include "progress.hpp"
 
 namespace chatter::cli {
-namespace {
-
-// 2^e to two significant digits ("1.5e-151"), for exponents beyond any floating type's range.
-std::string power_of_two_text(int e) {
-  const double decimal = e * std::log10(2.0);
-  const double exponent = std::floor(decimal);
-  return fmt::format("{:.1f}e{}", std::pow(10.0, decimal - exponent), static_cast<long long>(exponent));
-}
-
-}  // namespace
-
 void setup_manifold(CLI::App& app, manifold_options& o) {
   add_kappa(app, o.kappa, "Peak table acceleration in units of g, > 1")->required();
   add_r(app, o.r)->required();
@@ -46,22 +35,14 @@ void run_manifold(const manifold_options& o, std::ostream& out) {
   with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
     if (!(p.kappa() > Real(1))) throw error("--kappa '" + o.kappa + "': the manifold from (tau_D, 0) needs kappa > 1");
-    const curve_setup setup = parse_curve_options(o.curve);
+    const curve_setup setup = parse_curve_options(o.curve, argument_style::option);
     manifold_settings<Real> s;
     s.levels = o.levels;
-    s.seed_distance = parse_option<Real>("--seed-distance", o.seed_distance);
+    s.seed_distance = parse_seed_distance<Real>(o.seed_distance, argument_style::option, o.precision);
     s.view = setup.view;
     s.tracking = setup.tracking;
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     const impact_map<Real> map(p);
-    const int e = min_seed_distance_exponent<Real>();
-    using std::ldexp;
-    if (!(s.seed_distance >= ldexp(Real(1), e) && s.seed_distance <= Real(1) / 10)) {
-      throw error(
-          fmt::format("--seed-distance '{}': must lie in [2^{} (about {}), 0.1] at --precision {}: the manifold's "
-                      "points have w ~ d^2, which must be a normal number",
-                      o.seed_distance, e, power_of_two_text(e), o.precision));
-    }
     progress_bar bar("manifold");
     s.tracking.progress = [&](double fraction) { bar.update_fraction(fraction); };
     const tracked_curve<Real> c = invariant_manifold(map, s);

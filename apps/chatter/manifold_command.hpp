@@ -14,7 +14,7 @@ struct manifold_options {
   std::string r;
   int levels = 50;
   std::string seed_distance = "1e-3";
-  curve_options curve;
+  curve_option_text curve;
   std::string precision = "double";
   std::string plot;
 };

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "chatter/analysis/event_intervals.hpp"
+#include "chatter/io/units_text.hpp"
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
@@ -59,23 +60,8 @@ double positive(std::string_view option, const std::string& text) {
   return x;
 }
 
-struct units {
-  bool dimensional = false;
-  double time = 1, length = 1, velocity = 1;  // factors from dimensionless to SI
-};
-
-units parse_units(const simulate_options& o) {
-  units u;
-  if (o.g.empty() != o.omega.empty()) throw error("--g and --omega go together: give both or neither");
-  if (o.g.empty()) return u;
-  const double g = positive("--g", o.g);
-  const double omega = positive("--omega", o.omega);
-  u.dimensional = true;
-  u.time = 2 * M_PI / omega;
-  u.length = 2 * M_PI * M_PI * g / (omega * omega);
-  u.velocity = M_PI * g / omega;
-  return u;
-}
+// The options' units as the library reads them.
+unit_text units_given(const simulate_options& o) { return {o.kappa, o.amplitude, o.g, o.omega}; }
 
 struct result {
   std::vector<double> t, ball, table;  // for the figure
@@ -85,13 +71,13 @@ struct result {
   std::vector<double> event_times;  // accumulation points (event), starts of contact phases (moreau)
 };
 
-void write_header(std::string& text, const units& u) {
+void write_header(std::string& text, const si_scales& u) {
   text += "t,gap,velocity,table,ball";
   if (u.dimensional) text += ",t_s,gap_m,velocity_m_s,table_m,ball_m";
   text += '\n';
 }
 
-void write_sample(result& r, const units& u, double t, double gap, double velocity, double table) {
+void write_sample(result& r, const si_scales& u, double t, double gap, double velocity, double table) {
   r.t.push_back(t);
   r.ball.push_back(gap + table);
   r.table.push_back(table);
@@ -107,7 +93,7 @@ void write_sample(result& r, const units& u, double t, double gap, double veloci
 }
 
 result simulate_event(const simulate_options& o, const parameters<double>& p, double t0, double t_end, double x0,
-                      double v0, const units& u) {
+                      double v0, const si_scales& u) {
   result out;
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy_named(o.zeno)};
   motion<double> m{p};
@@ -131,7 +117,7 @@ result simulate_event(const simulate_options& o, const parameters<double>& p, do
 }
 
 result simulate_moreau(const simulate_options& o, const parameters<double>& p, double t0, double t_end, double x0,
-                       double v0, const units& u) {
+                       double v0, const si_scales& u) {
   result out;
   const double h = positive("--h", o.h);
   const double steps_wanted = std::ceil(t_end / h);
@@ -173,27 +159,13 @@ result simulate_moreau(const simulate_options& o, const parameters<double>& p, d
   return out;
 }
 
-// kappa from --kappa, or from --amplitude with --g and --omega (exactly one of the two ways).
-std::string kappa_text(const simulate_options& o) {
-  if (o.amplitude.empty()) {
-    if (o.kappa.empty()) throw error("--kappa is required (or --amplitude with --g and --omega)");
-    return o.kappa;
-  }
-  if (!o.kappa.empty()) throw error("--kappa and --amplitude exclude each other: kappa = A Omega^2 / g");
-  if (o.g.empty() || o.omega.empty()) throw error("--amplitude needs --g and --omega");
-  const double a = parse_option<double>("--amplitude", o.amplitude);
-  if (!(a >= 0)) throw error("--amplitude '" + o.amplitude + "': must be >= 0");
-  const double omega = positive("--omega", o.omega);
-  return format_real(a * omega * omega / positive("--g", o.g));
-}
-
 }  // namespace
 
 void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& app) {
   const bool moreau = o.method == "moreau";
   reject_if_given(app, "--zeno", moreau, "accumulation points are resolved by --method event only");
   reject_if_given(app, "--h", !moreau, "the time step belongs to --method moreau; --method event has no step");
-  const parameters<double> p = parse_parameters<double>(kappa_text(o), o.r);
+  const parameters<double> p = parse_parameters<double>(kappa_text(units_given(o), argument_style::option), o.r);
   const double t_end = positive("--t-end", o.t_end);
   // Beyond these a flight spans more than 1e6 periods, where double cannot resolve the phase.
   const double x0 = parse_checked<double>(
@@ -202,7 +174,7 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
   const double v0 = parse_checked<double>(
       "--v0", o.v0, [](double v) { return std::abs(v) <= 1e6; }, "the initial velocity must lie in [-1e6, 1e6]");
   const double t0 = parse_option<double>("--t0", o.t0);
-  const units u = parse_units(o);
+  const si_scales u = parse_si_scales(units_given(o), argument_style::option);
   if (moreau) positive("--h", o.h);
   // Open the files first: an unwritable path fails before any work.
   std::unique_ptr<output_file> series_file = open_output(o.out);
@@ -228,10 +200,11 @@ void run_simulate(const simulate_options& o, std::ostream& out, const CLI::App& 
     const double t_first = r.t.empty() ? t0 : r.t.front();
     const double t_last = r.t.empty() ? t0 + t_end : r.t.back();
     const std::string method = o.method == "moreau" ? "Moreau time-stepping, h = " + o.h : "exact (event-driven)";
-    plot::figure f(fmt::format("{}: \u03ba = {}, r = {}", method, kappa_text(o), o.r),
-                   {t_first, t_last > t_first ? t_last : t_first + 1, "t (excitation periods)"},
-                   {lo - 0.05 * (hi - lo + 1e-9), hi + 0.05 * (hi - lo + 1e-9),
-                    o.plot_gap ? "gap \u03be (2\u03c0\u00b2g/\u03a9\u00b2)" : "height (2\u03c0\u00b2g/\u03a9\u00b2)"});
+    plot::figure f(
+        fmt::format("{}: \u03ba = {}, r = {}", method, kappa_text(units_given(o), argument_style::option), o.r),
+        {t_first, t_last > t_first ? t_last : t_first + 1, "t (excitation periods)"},
+        {lo - 0.05 * (hi - lo + 1e-9), hi + 0.05 * (hi - lo + 1e-9),
+         o.plot_gap ? "gap \u03be (2\u03c0\u00b2g/\u03a9\u00b2)" : "height (2\u03c0\u00b2g/\u03a9\u00b2)"});
     if (o.plot_gap) {
       f.line(r.t, gap, {0.1, 0.25, 0.8}, 1.5, "gap");
     } else {

@@ -1,5 +1,6 @@
 #include "chatter/io/argument_text.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 namespace chatter {
@@ -42,6 +43,13 @@ std::size_t parse_choice(std::string_view name, std::string_view text, std::init
 static_assert(to_string(zeno_policy::resolve) == zeno_policy_names[0] &&
               to_string(zeno_policy::stall) == zeno_policy_names[1] &&
               to_string(zeno_policy::underflow) == zeno_policy_names[2]);
+
+std::string argument_name(argument_style style, std::string_view words) {
+  std::string name(words);
+  if (style == argument_style::option) return "--" + name;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
 
 zeno_policy parse_zeno_policy(std::string_view name, std::string_view text) {
   const std::size_t i = parse_choice(name, text, {zeno_policy_names[0], zeno_policy_names[1], zeno_policy_names[2]});

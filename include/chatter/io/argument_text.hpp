@@ -14,6 +14,11 @@
 
 namespace chatter {
 
+// How a front end spells an argument's name: the CLI's option "--w-max" or the Python keyword
+// "w_max", from the words "w-max".
+enum class argument_style { option, keyword };
+std::string argument_name(argument_style style, std::string_view words);
+
 // The rule of every whole-number argument given as text: digits, an optional '-', no leading
 // zeros, from lo to hi. Empty if the text obeys it, else the reason ("'x' is not a whole number
 // from LO to HI").
