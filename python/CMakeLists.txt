@@ -33,7 +33,12 @@ pybind11_add_module(chatter_python MODULE
   src/return_number_bindings.cpp
   src/lambda_bindings.cpp
   src/simulate_bindings.cpp
-  src/bifurcation_bindings.cpp)
+  src/bifurcation_bindings.cpp
+  src/curve_columns.cpp
+  src/periodic_bindings.cpp
+  src/manifold_bindings.cpp
+  src/discontinuity_bindings.cpp
+  src/icr_bindings.cpp)
 set_target_properties(chatter_python PROPERTIES OUTPUT_NAME _chatter LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(chatter_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)

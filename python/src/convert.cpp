@@ -41,6 +41,15 @@ py::object high_precision_number(const std::string& decimal, int bits) {
   return x;
 }
 
+std::pair<py::object, py::object> pair_argument(std::string_view name, py::handle value, std::string_view example) {
+  if (!(py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) || py::len(value) != 2) {
+    throw error(std::string(name) + " '" + argument_text(value) + "': expected two values, for example " +
+                std::string(example));
+  }
+  const auto s = py::reinterpret_borrow<py::sequence>(value);
+  return {s[0], s[1]};
+}
+
 void check_signals() {
   const py::gil_scoped_acquire hold;
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -55,6 +56,17 @@ template <real_number Real, class Rule>
 Real checked_argument(std::string_view name, py::handle value, Rule&& valid, std::string_view rule) {
   return check_argument<Real>(name, argument_text(value), real_argument<Real>(name, value), valid, rule);
 }
+
+// kappa and r, each by its rule.
+template <real_number Real>
+parameters<Real> parameter_arguments(py::handle kappa, py::handle r) {
+  return parameters<Real>(
+      checked_argument<Real>("kappa", kappa, parameters<Real>::valid_kappa, parameters<Real>::kappa_rule),
+      checked_argument<Real>("r", r, parameters<Real>::valid_r, parameters<Real>::r_rule));
+}
+
+// Two values given as a tuple or list (A, B); "NAME 'TEXT': expected two values ..." otherwise.
+std::pair<py::object, py::object> pair_argument(std::string_view name, py::handle value, std::string_view example);
 
 // A whole-number argument from lo to hi (an int, or a float with an integral value such as 1e6).
 std::int64_t whole_argument(std::string_view name, py::handle value, std::int64_t lo, std::int64_t hi);

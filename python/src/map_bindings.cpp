@@ -28,10 +28,7 @@ struct step_columns {
 template <real_number Real>
 class typed_map {
  public:
-  typed_map(const py::handle& kappa, const py::handle& r)
-      : map_(parameters<Real>(
-            checked_argument<Real>("kappa", kappa, parameters<Real>::valid_kappa, parameters<Real>::kappa_rule),
-            checked_argument<Real>("r", r, parameters<Real>::valid_r, parameters<Real>::r_rule))) {}
+  typed_map(const py::handle& kappa, const py::handle& r) : map_(parameter_arguments<Real>(kappa, r)) {}
 
   const impact_map<Real>& map() const { return map_; }
 

@@ -38,4 +38,8 @@ PYBIND11_MODULE(_chatter, m) {
   chatter::python::bind_lambda(m);
   chatter::python::bind_simulate(m);
   chatter::python::bind_bifurcation(m);
+  chatter::python::bind_periodic(m);
+  chatter::python::bind_manifold(m);
+  chatter::python::bind_discontinuity(m);
+  chatter::python::bind_icr(m);
 }

@@ -16,14 +16,6 @@ struct return_number_columns {
 
 constexpr const char* lift_off_rule = "every kappa must be > 1 (the return number needs a detachment phase)";
 
-// A bool column (a Python bool where scalar).
-py::object bool_column(const std::vector<bool>& v, const std::vector<py::ssize_t>& shape, bool scalar) {
-  if (scalar) return py::bool_(v.front());
-  py::array_t<bool> a(shape);
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
 template <real_number Low, real_number High>
 return_number_columns run_pair(const py::handle& kappa, const py::handle& r, std::int64_t max_impacts,
                                unsigned high_digits, unsigned threads) {

@@ -13,6 +13,7 @@
 #include "batch.hpp"
 #include "bindings.hpp"
 #include "chatter/analysis/event_intervals.hpp"
+#include "chatter/io/units_text.hpp"
 #include "chatter/time/moreau.hpp"
 #include "chatter/time/motion.hpp"
 #include "convert.hpp"
@@ -30,6 +31,9 @@ constexpr const char* simulate_doc =
     "h > 0 (and t_end / h at most 1e11 steps), samples from 1 to 1e8; floats are exact, decimal strings are "
     "read as the CLI reads them. zeno other than 'resolve' needs method='event'; h other than 1e-4 needs "
     "method='moreau'. A bad argument raises ValueError with the CLI's message.\n\n"
+    "In SI units: g [m/s^2] and omega [rad/s] (both or neither) add the columns t_s, gap_m, velocity_m_s, "
+    "table_m and ball_m (the length unit is 2 pi^2 g / omega^2); amplitude A [m] with g and omega gives kappa = "
+    "A omega^2 / g instead of kappa (then pass r and t_end by keyword, or kappa=None).\n\n"
     "Returns a Simulation:\n"
     "  time series (samples + 1 rows as the CLI writes them; float64): t (periods), gap (xi), velocity (w), "
     "table, ball (ball = gap + table), dimensionless;\n"
@@ -44,6 +48,8 @@ constexpr const char* simulate_doc =
 
 struct simulation {
   py::object t, gap, velocity, table, ball;
+  py::object t_s = py::none(), gap_m = py::none(), velocity_m_s = py::none(), table_m = py::none(),
+             ball_m = py::none();  // with g and omega
   py::object impact_n, impact_tau, impact_w, impact_event, impact_detail;
   std::int64_t steps = 0, impacts = 0, contact_phases = 0;
   py::object accumulations = py::none(), last = py::none();
@@ -135,19 +141,33 @@ run_counts run_moreau(const parameters<double>& p, double h, double t0, double x
 
 bool positive(double x) { return x > 0; }
 
-simulation simulate(const py::handle& kappa, const py::handle& r, const py::handle& t_end_value,
+// A column in SI units: the dimensionless one times a factor.
+py::object scaled_rows(const std::vector<double>& v, double factor) {
+  std::vector<double> x(v.size());
+  std::transform(v.begin(), v.end(), x.begin(), [&](double y) { return y * factor; });
+  return float_rows(x);
+}
+
+// The keyword's text, empty where it is None (not given).
+std::string given_text(const py::handle& value) { return value.is_none() ? std::string() : argument_text(value); }
+
+simulation simulate(const py::handle& kappa_value, const py::handle& r, const py::handle& t_end_value,
                     const py::handle& t0_value, const py::handle& x0_value, const py::handle& v0_value,
                     const py::handle& method_value, const py::handle& h_value, const py::handle& zeno_value,
-                    const py::handle& samples_value) {
+                    const py::handle& samples_value, const py::handle& amplitude, const py::handle& g,
+                    const py::handle& omega) {
   const bool moreau = parse_choice("method", argument_text(method_value), {"event", "moreau"}) == 1;
   const zeno_policy policy = parse_zeno_policy("zeno", argument_text(zeno_value));
   // The CLI rejects an option its method does not use; here that is one that differs from its default.
   if (moreau && policy != zeno_policy::resolve) {
     throw error("zeno: accumulation points are resolved by method='event' only");
   }
-  const parameters<double> p(
-      checked_argument<double>("kappa", kappa, parameters<double>::valid_kappa, parameters<double>::kappa_rule),
-      checked_argument<double>("r", r, parameters<double>::valid_r, parameters<double>::r_rule));
+  const unit_text units{given_text(kappa_value), given_text(amplitude), given_text(g), given_text(omega)};
+  const std::string kappa_from = kappa_text(units, argument_style::keyword);
+  // A float kappa is read as its exact value; one from the amplitude as the decimal the CLI forms.
+  const py::object kappa =
+      kappa_value.is_none() ? py::object(py::str(kappa_from)) : py::reinterpret_borrow<py::object>(kappa_value);
+  const parameters<double> p = parameter_arguments<double>(kappa, r);
   const double t_end = checked_argument<double>("t_end", t_end_value, positive, "must be > 0");
   // Beyond these a flight spans more than 1e6 periods, where double cannot resolve the phase.
   const std::string x0_text = argument_text(x0_value);
@@ -160,6 +180,7 @@ simulation simulate(const py::handle& kappa, const py::handle& r, const py::hand
   const double h = checked_argument<double>("h", h_value, positive, "must be > 0");
   if (!moreau && h != 1e-4) throw error("h: the time step belongs to method='moreau'; method='event' has no step");
   const std::int64_t samples = whole_argument("samples", samples_value, 1, 100000000);
+  const si_scales u = parse_si_scales(units, argument_style::keyword);
   std::int64_t steps = 0;
   if (moreau) {
     const double steps_wanted = std::ceil(t_end / h);
@@ -181,6 +202,13 @@ simulation simulate(const py::handle& kappa, const py::handle& r, const py::hand
   out.velocity = float_rows(rows.velocity);
   out.table = float_rows(rows.table);
   out.ball = float_rows(rows.ball);
+  if (u.dimensional) {
+    out.t_s = scaled_rows(rows.t, u.time);
+    out.gap_m = scaled_rows(rows.gap, u.length);
+    out.velocity_m_s = scaled_rows(rows.velocity, u.velocity);
+    out.table_m = scaled_rows(rows.table, u.length);
+    out.ball_m = scaled_rows(rows.ball, u.length);
+  }
   out.impact_n = int_rows(rows.n);
   out.impact_tau = float_rows(rows.tau);
   out.impact_w = float_rows(rows.w);
@@ -212,6 +240,11 @@ void bind_simulate(py::module_& m) {
       .def_readonly("velocity", &simulation::velocity, "the relative velocity w")
       .def_readonly("table", &simulation::table, "the table's position -(kappa / 2 pi^2) sin 2 pi t")
       .def_readonly("ball", &simulation::ball, "the ball's height, gap + table")
+      .def_readonly("t_s", &simulation::t_s, "with g and omega: the times in seconds (else None)")
+      .def_readonly("gap_m", &simulation::gap_m, "the gap in metres")
+      .def_readonly("velocity_m_s", &simulation::velocity_m_s, "the relative velocity in m/s")
+      .def_readonly("table_m", &simulation::table_m, "the table's position in metres")
+      .def_readonly("ball_m", &simulation::ball_m, "the ball's height in metres")
       .def_readonly("impact_n", &simulation::impact_n, "the impacts table's row number n, from 1")
       .def_readonly("impact_tau", &simulation::impact_tau, "the impact's phase (absolute time, periods)")
       .def_readonly("impact_w", &simulation::impact_w, "the post-impact velocity (0 for a contact phase)")
@@ -229,9 +262,10 @@ void bind_simulate(py::module_& m) {
       .def_readonly("intervals", &simulation::intervals,
                     "(D, count) for each interval D between successive event_times, rounded to 0.1 period, "
                     "in increasing D");
-  m.def("simulate", &simulate, py::arg("kappa"), py::arg("r"), py::arg("t_end"), py::kw_only(), py::arg("t0") = 0.0,
-        py::arg("x0") = 0.0, py::arg("v0") = 0.0, py::arg("method") = "event", py::arg("h") = 1e-4,
-        py::arg("zeno") = "resolve", py::arg("samples") = 2000, simulate_doc);
+  m.def("simulate", &simulate, py::arg("kappa") = py::none(), py::arg("r"), py::arg("t_end"), py::kw_only(),
+        py::arg("t0") = 0.0, py::arg("x0") = 0.0, py::arg("v0") = 0.0, py::arg("method") = "event", py::arg("h") = 1e-4,
+        py::arg("zeno") = "resolve", py::arg("samples") = 2000, py::arg("amplitude") = py::none(),
+        py::arg("g") = py::none(), py::arg("omega") = py::none(), simulate_doc);
 }
 
 }  // namespace chatter::python

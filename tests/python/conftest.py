@@ -3,6 +3,7 @@
 import csv
 import io
 import os
+import re
 import subprocess
 
 import mpmath
@@ -31,12 +32,21 @@ def cli_rows(args, stdin=""):
 
 
 def cli_error(args, stdin=""):
-    """The CLI's one error line without 'error: ' and with the options' dashes dropped."""
+    """The CLI's one error line without 'error: ', the options named as the keywords ('--w-max'
+    as 'w_max')."""
     out, err, status = run_cli(args, stdin)
     assert status == 2 and out == "", (status, out, err)
     line = err.strip()
     assert line.startswith("error: ")
-    return line[len("error: "):].replace("--", "")
+    return re.sub(r"--([a-z][a-z0-9-]*)", lambda m: m.group(1).replace("-", "_"), line[len("error: "):])
+
+
+def cli_options(keywords):
+    """The CLI's options for keyword arguments of text values: w_max='1' as --w-max 1."""
+    args = []
+    for name, value in keywords.items():
+        args += ["--" + name.replace("_", "-"), str(value)]
+    return args
 
 
 def number(text, precision):

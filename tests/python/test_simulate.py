@@ -148,3 +148,40 @@ def test_help_explains_the_columns():
     doc = chatter.simulate.__doc__
     for word in ["t (periods)", "gap", "velocity", "table", "ball = gap + table", "impact_detail", "intervals"]:
         assert word in doc
+
+
+def test_si_units_agree_with_the_cli_to_the_last_bit(tmp_path):
+    s = chatter.simulate("1.2", "0.8", "5", g="9.81", omega="62.8", samples=300)
+    rows = cli_rows(["simulate", "--kappa", "1.2", "--r", "0.8", "--t-end", "5", "--g", "9.81", "--omega", "62.8",
+                     "--samples", "300"])
+    for name in SERIES + ["t_s", "gap_m", "velocity_m_s", "table_m", "ball_m"]:
+        column = getattr(s, name)
+        assert column.dtype == np.float64 and column.shape == (len(rows),)
+        assert list(column) == [float(row[name]) for row in rows], name
+    plain = chatter.simulate("1.2", "0.8", "5", samples=300)
+    assert plain.t_s is None and plain.ball_m is None
+
+
+def test_kappa_from_the_amplitude_agrees_with_the_cli(tmp_path):
+    args = ["--amplitude", "0.003", "--g", "9.81", "--omega", "62.8", "--r", "0.8", "--t-end", "5"]
+    series, impacts, summary, intervals = cli_simulate(tmp_path, args)
+    s = chatter.simulate(r="0.8", t_end="5", amplitude="0.003", g="9.81", omega="62.8")
+    assert_agrees(s, series, impacts, summary, intervals)
+    assert list(s.ball_m) == [float(row["ball_m"]) for row in series]
+    assert chatter.simulate(None, 0.8, 5, amplitude=0.003, g=9.81, omega=62.8).impacts == s.impacts
+
+
+@pytest.mark.parametrize("kappa,given", [
+    ("1.2", {"g": "9.81"}), ("1.2", {"omega": "62.8"}), ("1.2", {"g": "0", "omega": "1"}),
+    ("1.2", {"g": "9.81", "omega": "-1"}), ("1.2", {"g": "nan", "omega": "1"}), (None, {"amplitude": "0.003"}),
+    (None, {"amplitude": "0.003", "g": "9.81"}), (None, {"amplitude": "-1", "g": "9.81", "omega": "62.8"}),
+    ("1.2", {"amplitude": "0.003", "g": "9.81", "omega": "62.8"}), (None, {}),
+])
+def test_bad_units_say_what_the_cli_says(kappa, given):
+    args = ["simulate", "--r", "0.8", "--t-end", "5"] + (["--kappa", kappa] if kappa else [])
+    for name, v in given.items():
+        args += ["--" + name, v]
+    expected = cli_error(args)
+    with pytest.raises(ValueError) as e:
+        chatter.simulate(kappa, "0.8", "5", **given)
+    assert str(e.value) == expected
