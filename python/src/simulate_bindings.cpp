@@ -29,8 +29,8 @@ constexpr const char* simulate_doc =
     "time-stepping with step h (periods).\n\n"
     "Arguments as the CLI's options: kappa >= 0, 0 < r < 1, t_end > 0, x0 in [0, 1e12], v0 in [-1e6, 1e6], "
     "h > 0 (and t_end / h at most 1e11 steps), samples from 1 to 1e8; floats are exact, decimal strings are "
-    "read as the CLI reads them. zeno other than 'resolve' needs method='event'; h other than 1e-4 needs "
-    "method='moreau'. A bad argument raises ValueError with the CLI's message.\n\n"
+    "read as the CLI reads them. zeno (default 'resolve') goes with method='event' only, h (default 1e-4) "
+    "with method='moreau' only. A bad argument raises ValueError with the CLI's message.\n\n"
     "In SI units: g [m/s^2] and omega [rad/s] (both or neither) add the columns t_s, gap_m, velocity_m_s, "
     "table_m and ball_m (the length unit is 2 pi^2 g / omega^2); amplitude A [m] with g and omega gives kappa = "
     "A omega^2 / g instead of kappa (then pass r and t_end by keyword, or kappa=None).\n\n"
@@ -141,6 +141,8 @@ run_counts run_moreau(const parameters<double>& p, double h, double t0, double x
 
 bool positive(double x) { return x > 0; }
 
+constexpr double default_moreau_step = 1e-4;  // periods, the CLI's --h
+
 // A column in SI units: the dimensionless one times a factor.
 py::object scaled_rows(const std::vector<double>& v, double factor) {
   std::vector<double> x(v.size());
@@ -157,11 +159,13 @@ simulation simulate(const py::handle& kappa_value, const py::handle& r, const py
                     const py::handle& samples_value, const py::handle& amplitude, const py::handle& g,
                     const py::handle& omega) {
   const bool moreau = parse_choice("method", argument_text(method_value), {"event", "moreau"}) == 1;
-  const zeno_policy policy = parse_zeno_policy("zeno", argument_text(zeno_value));
-  // The CLI rejects an option its method does not use; here that is one that differs from its default.
-  if (moreau && policy != zeno_policy::resolve) {
-    throw error("zeno: accumulation points are resolved by method='event' only");
+  // As the CLI, an option the method does not use is refused when given at all (None: not given).
+  if (moreau && !zeno_value.is_none()) throw error("zeno: accumulation points are resolved by method='event' only");
+  if (!moreau && !h_value.is_none()) {
+    throw error("h: the time step belongs to method='moreau'; method='event' has no step");
   }
+  const zeno_policy policy =
+      zeno_value.is_none() ? zeno_policy::resolve : parse_zeno_policy("zeno", argument_text(zeno_value));
   const unit_text units{given_text(kappa_value), given_text(amplitude), given_text(g), given_text(omega)};
   const std::string kappa_from = kappa_text(units, argument_style::keyword);
   // A float kappa is read as its exact value; one from the amplitude as the decimal the CLI forms.
@@ -177,8 +181,8 @@ simulation simulate(const py::handle& kappa_value, const py::handle& r, const py
   const double v0 = checked_argument<double>(
       "v0", v0_value, [](double v) { return std::abs(v) <= 1e6; }, "the initial velocity must lie in [-1e6, 1e6]");
   const double t0 = real_argument<double>("t0", t0_value);
-  const double h = checked_argument<double>("h", h_value, positive, "must be > 0");
-  if (!moreau && h != 1e-4) throw error("h: the time step belongs to method='moreau'; method='event' has no step");
+  const double h =
+      h_value.is_none() ? default_moreau_step : checked_argument<double>("h", h_value, positive, "must be > 0");
   const std::int64_t samples = whole_argument("samples", samples_value, 1, 100000000);
   const si_scales u = parse_si_scales(units, argument_style::keyword);
   std::int64_t steps = 0;
@@ -263,9 +267,9 @@ void bind_simulate(py::module_& m) {
                     "(D, count) for each interval D between successive event_times, rounded to 0.1 period, "
                     "in increasing D");
   m.def("simulate", &simulate, py::arg("kappa") = py::none(), py::arg("r"), py::arg("t_end"), py::kw_only(),
-        py::arg("t0") = 0.0, py::arg("x0") = 0.0, py::arg("v0") = 0.0, py::arg("method") = "event", py::arg("h") = 1e-4,
-        py::arg("zeno") = "resolve", py::arg("samples") = 2000, py::arg("amplitude") = py::none(),
-        py::arg("g") = py::none(), py::arg("omega") = py::none(), simulate_doc);
+        py::arg("t0") = 0.0, py::arg("x0") = 0.0, py::arg("v0") = 0.0, py::arg("method") = "event",
+        py::arg("h") = py::none(), py::arg("zeno") = py::none(), py::arg("samples") = 2000,
+        py::arg("amplitude") = py::none(), py::arg("g") = py::none(), py::arg("omega") = py::none(), simulate_doc);
 }
 
 }  // namespace chatter::python

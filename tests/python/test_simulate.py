@@ -138,6 +138,12 @@ def test_float_values_and_options_of_the_other_method():
         chatter.simulate(1.2, 0.8, 1.0, method="moreau", zeno="stall")
     with pytest.raises(ValueError, match="belongs to method='moreau'"):
         chatter.simulate(1.2, 0.8, 1.0, h=1e-3)
+    # Given at all, as the CLI's --h and --zeno: also at their defaults.
+    with pytest.raises(ValueError, match="^h: the time step belongs to method='moreau'"):
+        chatter.simulate(1.2, 0.8, 1.0, h=1e-4)
+    with pytest.raises(ValueError, match="^zeno: accumulation points are resolved by method='event' only$"):
+        chatter.simulate(1.2, 0.8, 1.0, method="moreau", zeno="resolve")
+    assert chatter.simulate(1.2, 0.8, 1.0, method="moreau").steps == 10000  # h = 1e-4
     with pytest.raises(ValueError, match="not a number or a decimal string"):
         chatter.simulate(1.2, 0.8, None)
     with pytest.raises(ValueError, match=r"^samples: '1.5' is not a whole number"):
