@@ -98,13 +98,16 @@ result simulate_event(const simulate_options& o, const parameters<double>& p, do
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy_named(o.zeno)};
   motion<double> m{p};
   std::int64_t n = 0;
+  const bool keep_impacts = !o.impacts.empty();  // the table takes three times the motion's memory
   progress_bar bar("simulate");
   const simulation_counts<double> c =
       simulate_events(m, z, t0, x0, v0, t0 + t_end, [&](const impact_state<double>&, const step_result<double>& s) {
         ++n;
         if ((n & 0xFFF) == 0) bar.update(std::llround(1000 * (s.state.tau - t0) / t_end), 1000);
-        out.impacts += fmt::format("{},{},{},{},{}\n", n, format_real(s.state.tau), format_real(s.state.w),
-                                   to_string(s.what), s.tail_impacts);
+        if (keep_impacts) {
+          out.impacts += fmt::format("{},{},{},{},{}\n", n, format_real(s.state.tau), format_real(s.state.w),
+                                     to_string(s.what), s.tail_impacts);
+        }
         if (s.what == event::accumulation) out.event_times.push_back(s.state.tau);
       });
   write_header(out.series, u);

@@ -102,6 +102,7 @@ run_counts run_event(const parameters<double>& p, zeno_policy policy, double t0,
   const simulation_counts<double> c =
       simulate_events(m, z, t0, x0, v0, t0 + t_end, [&](const impact_state<double>&, const step_result<double>& s) {
         ++n;
+        if (n % signal_check_interval == 0) check_signals();
         rows.impact(s.state.tau, s.state.w, to_string(s.what), s.tail_impacts);
         if (s.what == event::accumulation) rows.event_times.push_back(s.state.tau);
       });
@@ -118,6 +119,7 @@ run_counts run_moreau(const parameters<double>& p, double h, double t0, double x
   std::int64_t contact_start = 0;
   std::int64_t previous_run = 0;
   scheme.run({0, x0, v0}, steps, [&](const moreau_state<double>& s) {
+    if (s.k % (16 * signal_check_interval) == 0) check_signals();  // a step costs nanoseconds
     if (book.record(s)) {
       rows.impact(scheme.time(s.k), s.velocity, "impact", 1);
       contact_start = s.k;

@@ -9,6 +9,25 @@
 namespace chatter {
 namespace {
 
+TEST(Motion, ARunBeyondItsSegmentBudgetIsRefusedAsItReachesIt) {
+  // Chattering at kappa = 1.2: some 80 segments a period, so 1000 are reached within 20 periods.
+  const parameters<double> p(1.2, 0.8);
+  const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
+  motion<double> m{p, 1000};
+  std::int64_t steps = 0;
+  try {
+    simulate_events(m, z, 0.0, 0.0, 1.0, 1e300, [&](const auto&, const auto&) { ++steps; });
+    FAIL() << "the run did not stop";
+  } catch (const error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 1000 segments before t_end"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(m.segments().size(), 1000U);
+  EXPECT_GT(steps, 100);
+  motion<double> enough{p, 1000};
+  simulate_events(enough, z, 0.0, 0.0, 1.0, 5.0, [](const auto&, const auto&) {});
+  EXPECT_LT(enough.segments().size(), 1000U);
+}
+
 TEST(Motion, TouchesTheTableExactlyAtTheImpactsAndNeverBelow) {
   const parameters<double> p(1.8, 0.8);
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};

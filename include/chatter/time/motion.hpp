@@ -10,9 +10,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "chatter/accumulation.hpp"
+#include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/iterate.hpp"
 #include "chatter/model/departure.hpp"
@@ -50,11 +52,22 @@ struct motion_segment {
 template <real_number Real>
 class motion {
  public:
-  explicit motion(const parameters<Real>& p) : p_(p), k_(p.kappa()) {}
+  // The motion keeps every segment to sample it afterwards; a run with more than max_segments
+  // (about 40 bytes each in double) is refused as it reaches them, before it exhausts the memory
+  // (a long t_end in chattering: some 80 segments a period).
+  static constexpr std::size_t default_max_segments = std::size_t(1) << 24;
+  explicit motion(const parameters<Real>& p, std::size_t max_segments = default_max_segments)
+      : p_(p), k_(p.kappa()), max_segments_(max_segments) {}
 
   const std::vector<motion_segment<Real>>& segments() const { return segments_; }
   void add(const motion_segment<Real>& s) {
-    if (s.t1 > s.t0) segments_.push_back(s);
+    if (!(s.t1 > s.t0)) return;
+    if (segments_.size() >= max_segments_) {
+      throw error("simulate: the motion has more than " + std::to_string(max_segments_) +
+                  " segments before t_end, all kept to sample it: a shorter t_end, or the map's orbit, which "
+                  "keeps no steps");
+    }
+    segments_.push_back(s);
   }
   // The time up to which the motion is known.
   Real end() const { return segments_.empty() ? Real(0) : segments_.back().t1; }
@@ -103,6 +116,7 @@ class motion {
  private:
   parameters<Real> p_;
   flight_constants<Real> k_;
+  std::size_t max_segments_;
   std::vector<motion_segment<Real>> segments_;
 };
 
