@@ -73,6 +73,7 @@ add_library(chatter
   src/io/precision_text.cpp
   src/io/real_text.cpp
   src/io/state_text.cpp
+  src/sweep/wire.cpp
   src/sweep/thread_caches.cpp)
 add_library(chatter::chatter ALIAS chatter)
 target_include_directories(chatter PUBLIC
@@ -100,6 +101,18 @@ if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
   install(TARGETS chatter_hdf5 EXPORT chatterHdf5Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES include/chatter/io/diagram_hdf5.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chatter/io)
   install(EXPORT chatterHdf5Targets NAMESPACE chatter:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
+  # The CLI's sweeps across MPI ranks (Debian: libopenmpi-dev, openmpi-bin); without MPI the CLI
+  # runs as one process.
+  option(CHATTER_MPI "Share the CLI's sweeps among MPI ranks where MPI is found" ON)
+  if(CHATTER_MPI)
+    find_package(MPI COMPONENTS CXX)
+    if(MPI_CXX_FOUND)
+      add_library(chatter_mpi src/sweep/mpi_team.cpp)
+      target_link_libraries(chatter_mpi PUBLIC chatter::chatter MPI::MPI_CXX PRIVATE $<BUILD_INTERFACE:chatter_warnings>)
+    else()
+      message(STATUS "chatter: no MPI (Debian libopenmpi-dev); the CLI runs as one process")
+    endif()
+  endif()
 endif()
 option(CHATTER_CHECK_HEADERS "Compile every public header alone (each includes what it uses)" OFF)
 if(CHATTER_CHECK_HEADERS)

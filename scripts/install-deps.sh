@@ -6,7 +6,8 @@ packages=(g++ cmake make bc libsiconos-kernel-dev libsiconos-numerics-dev libgte
           clang libfuzzer-14-dev  # scripts/fuzz.sh (libFuzzer targets in fuzz/)
           clang-format clang-tidy  # scripts/check-format.sh, scripts/check-tidy.sh
           doxygen                  # the API reference: target docs, test docs.doxygen
-          pybind11-dev python3-dev python3-numpy python3-mpmath python3-pytest python3-matplotlib)  # python/, examples/python/
+          pybind11-dev python3-dev python3-numpy python3-mpmath python3-pytest python3-matplotlib  # python/, examples/python/
+          libopenmpi-dev openmpi-bin)  # the CLI's sweeps on MPI ranks (mpirun)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -29,6 +29,11 @@ foreach(name bad_input options outputs limits progress write_error interrupt ver
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:chatter_cli>)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()
+# The sweeps on MPI ranks, where the CLI was built with MPI and mpirun is there.
+if(TARGET chatter_mpi AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_test.sh $<TARGET_FILE:chatter_cli> ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cli.mpi PROPERTIES LABELS "cli;mpi" TIMEOUT 600)
+endif()
 add_test(NAME consumer.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  ${CMAKE_CXX_COMPILER})

@@ -27,10 +27,15 @@ add_executable(chatter_cli
   return_number_command.cpp
   threshold_command.cpp
   output_file.cpp
+  run_team.cpp
   simulate_command.cpp)
 set_target_properties(chatter_cli PROPERTIES OUTPUT_NAME chatter)
 target_include_directories(chatter_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(chatter_cli chatter_build_info)
 find_package(Threads REQUIRED)
 target_link_libraries(chatter_cli PRIVATE chatter::chatter chatter::plot chatter::hdf5 CLI11::CLI11 fmt::fmt Threads::Threads chatter_warnings)
+if(TARGET chatter_mpi)
+  target_link_libraries(chatter_cli PRIVATE chatter_mpi)
+  target_compile_definitions(chatter_cli PRIVATE CHATTER_WITH_MPI)
+endif()
 install(TARGETS chatter_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,6 +12,7 @@
 #include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
+#include "run_team.hpp"
 
 namespace chatter::cli {
 
@@ -68,12 +69,13 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
                       "limit of {:.0e} (hours of work; split the grid)",
                       s.kappa.n, s.initial_conditions, s.transient, s.record, impacts, max_impacts_total));
     }
+    require_work_for_team(s.kappa.n, "kappa values");
     const bool hdf5 = o.out.size() > 3 && o.out.compare(o.out.size() - 3, 3, ".h5") == 0;
     std::unique_ptr<output_file> file = open_output(o.out);
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     progress_bar bar("bifurcation");
     const brute_force_diagram<Real> d = brute_force(
-        s, thread_count(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+        s, sweep_workers_for(o.threads), [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
     if (hdf5) {
       hdf5_diagram h{{}, s.initial_conditions, s.record, {}, {}, {}, {}, {}};
       for (std::int64_t k = 0; k < s.kappa.n; ++k) h.kappa.push_back(static_cast<double>(s.kappa[k]));

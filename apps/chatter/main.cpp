@@ -24,6 +24,7 @@
 #include "output_file.hpp"
 #include "periodic_command.hpp"
 #include "return_number_command.hpp"
+#include "run_team.hpp"
 #include "simulate_command.hpp"
 #include "threshold_command.hpp"
 
@@ -143,6 +144,10 @@ int run_cli(int argc, char** argv) {
   try {
     reject_unknown_subcommand(app, argc, argv);
     app.parse(argc, argv);
+    for (const CLI::App* sub : app.get_subcommands()) {
+      const std::string name = sub->get_name();
+      if (name != "bifurcation" && name != "return-number" && name != "threshold") require_alone(name);
+    }
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
@@ -160,7 +165,12 @@ int run_cli(int argc, char** argv) {
     // Output that did not reach its file is a failed run, not a silent success.
     std::cout.flush();
     if (!std::cout) throw chatter::error(std::string("writing standard output failed: ") + std::strerror(errno));
-    publish_outputs();  // every output complete: now, and only now, the files take their places
+    // Every output complete: now, and only now, the files take their places (rank 0's alone).
+    if (writes_output()) {
+      publish_outputs();
+    } else {
+      discard_outputs();
+    }
     return 0;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -176,11 +186,15 @@ int run_cli(int argc, char** argv) {
     return 2;
   } catch (const chatter::error& e) {
     discard_outputs();
-    std::cerr << "error: " << shortened(e.what()) << '\n';
+    const std::string line = "error: " + shortened(e.what());
+    std::cerr << line << '\n';
+    end_failed_run(2, false, line);
     return 2;
   } catch (const std::exception& e) {
     discard_outputs();
-    std::cerr << "error: internal: " << shortened(e.what()) << '\n';
+    const std::string line = "error: internal: " + shortened(e.what());
+    std::cerr << line << '\n';
+    end_failed_run(3, true, line);
     return 3;
   }
 }
@@ -190,6 +204,7 @@ int run_cli(int argc, char** argv) {
 int main(int argc, char** argv) {
   // What escapes run_cli (a failure while the options are declared) is still one line and exit 3.
   try {
+    chatter::cli::join_team(argc, argv);
     return run_cli(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "error: internal: " << e.what() << '\n';

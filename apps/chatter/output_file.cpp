@@ -7,6 +7,7 @@
 
 #include "chatter/error.hpp"
 #include "chatter/plot/figure.hpp"
+#include "run_team.hpp"
 
 namespace chatter::cli {
 
@@ -46,6 +47,12 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   const fs::file_status status = fs::status(path_, ec);
   if (fs::is_directory(status)) throw error("'" + path_ + "' is a directory, not a file");
+  if (!writes_output()) {  // another rank of a team: rank 0 writes the file
+    direct_ = true;
+    target_ = temporary_ = "/dev/null";
+    out_.open(temporary_);
+    return;
+  }
   direct_ = fs::exists(status) && !fs::is_regular_file(status);
   target_ = direct_ ? path_ : resolved(path_);
   if (direct_) {
@@ -62,6 +69,23 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   }
   out_.open(temporary_, std::ios::out | std::ios::trunc);
   if (!out_) throw error("cannot write '" + path_ + "': " + std::strerror(errno));
+  if (!direct_) {
+    // Writable: checked. The temporary appears again when the results are written (stream(), or
+    // a figure or HDF5 writer at temporary_path()), so that a run killed while it computes,
+    // even by SIGKILL, leaves nothing beside the target.
+    out_.close();
+    std::error_code ignored;
+    fs::remove(temporary_, ignored);
+  }
+}
+
+std::ostream& output_file::stream() {
+  if (!out_.is_open() && !committed_) {
+    out_.clear();
+    out_.open(temporary_, std::ios::out | std::ios::trunc);
+    if (!out_) throw error("cannot write '" + path_ + "': " + std::strerror(errno));
+  }
+  return out_;
 }
 
 output_file::~output_file() {
@@ -76,8 +100,16 @@ output_file::~output_file() {
 }
 
 void output_file::commit() {
-  out_.close();
-  if (!out_) throw error("writing '" + path_ + "' failed");
+  if (out_.is_open()) {
+    out_.close();
+    if (!out_) throw error("writing '" + path_ + "' failed");
+  } else if (!direct_) {
+    std::error_code ec;
+    if (!fs::exists(temporary_, ec)) {  // nothing was written: an empty file
+      stream();
+      out_.close();
+    }
+  }
   committed_ = true;
   if (direct_) return;
   // The guard points into temporary_; hand both to the pending list, which outlives this object.

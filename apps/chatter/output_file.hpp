@@ -2,8 +2,9 @@
 // Output files that appear only when the whole run is complete. Each is written to a temporary
 // beside its target; commit() closes and checks it, and main renames every committed file into
 // place together (publish_outputs) once the run has succeeded and standard output is written, or
-// removes them all if it failed (discard_outputs). Files are opened before any computation, so an
-// unwritable path is an error before work is done. A target that exists and is not a regular
+// removes them all if it failed (discard_outputs). Files are checked before any computation, so an
+// unwritable path is an error before work is done; their temporaries exist only while the results
+// are written. A target that exists and is not a regular
 // file (a FIFO, a device) is written to directly; a symbolic link is followed, so the link stays
 // and the file it names is replaced.
 #include <filesystem>
@@ -26,7 +27,7 @@ class output_file {
   output_file(const output_file&) = delete;
   output_file& operator=(const output_file&) = delete;
 
-  std::ostream& stream() { return out_; }
+  std::ostream& stream();
   // For writers that open the file themselves (figures): write here, then commit().
   const std::string& temporary_path() const { return temporary_; }
   // Complete: closed and checked; put in place with the run's other outputs by publish_outputs().

@@ -14,6 +14,7 @@
 #include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
+#include "run_team.hpp"
 
 namespace chatter::cli {
 
@@ -132,6 +133,7 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
   const linear_grid<Low> grid = parse_value_or_grid<Low>(
       "--kappa", o.kappa, [](const Low& k) { return k > Low(1) && is_finite(k); }, lift_off_rule, max_decimal_grid);
   check_work(o, grid.n, max_impacts_total);
+  require_work_for_team(grid.n, "kappa values");
   const unsigned threads = thread_count(o.threads);
   check_memory<Low>(o, grid.n, threads);
   std::unique_ptr<output_file> file = open_output(o.out);
@@ -147,7 +149,8 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
               bar.update_fraction(1);
               return one;
             }()}
-          : return_number_sweep<Low, High>(grid.points(), r, zeno_policy::resolve, o.max_impacts, high_digits, threads,
+          : return_number_sweep<Low, High>(grid.points(), r, zeno_policy::resolve, o.max_impacts, high_digits,
+                                           sweep_workers_for(o.threads),
                                            [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
 
@@ -202,12 +205,13 @@ void run_proven(const return_number_options& o, std::ostream& out) {
   const std::vector<decimal_parameter> kappa =
       parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure, lift_off_rule);
   check_work(o, static_cast<std::int64_t>(kappa.size()), max_proven_impacts);
+  require_work_for_team(static_cast<std::int64_t>(kappa.size()), "kappa values");
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
-  const std::vector<proven_return> results =
-      proven_return_number_sweep(kappa, r, o.max_impacts, precision_ladder{o.max_digits, 0}, thread_count(o.threads),
-                                 [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+  const std::vector<proven_return> results = proven_return_number_sweep(
+      kappa, r, o.max_impacts, precision_ladder{o.max_digits, 0}, sweep_workers_for(o.threads),
+      [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
   fmt::memory_buffer text;
   fmt::format_to(std::back_inserter(text),

@@ -13,6 +13,7 @@
 #include "options.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
+#include "run_team.hpp"
 
 namespace chatter::cli {
 
@@ -61,6 +62,7 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       parse_value_or_grid<Real>("--r", o.r, parameters<Real>::valid_r, parameters<Real>::r_rule, max_decimal_grid);
   if (!o.plot.empty() && grid.n < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
   const int bits = threshold_bits<Real>("--digits", o.digits, o.precision);
+  require_work_for_team(grid.n, "values of r");
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("threshold");
@@ -69,7 +71,7 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       o.r, grid.n, [&](std::int64_t i) { return static_cast<double>(grid[i]); },
       [&] {
         return kappa_hat_sweep<Real>(
-            grid.points(), bits, digits10, thread_count(o.threads),
+            grid.points(), bits, digits10, sweep_workers_for(o.threads),
             [&](std::int64_t done, std::int64_t total) { bar.update(done, total); },
             [&](double f) { bar.update_fraction(f); });
       });
@@ -109,14 +111,15 @@ void run_proven(const threshold_options& o, std::ostream& out) {
     throw error(fmt::format("--digits {}: needs at least {} working digits, more than --max-digits {}", digits,
                             digits + 20, o.max_digits));
   }
+  const auto n = static_cast<std::int64_t>(grid.size());
+  require_work_for_team(n, "values of r");
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("threshold");
-  const auto n = static_cast<std::int64_t>(grid.size());
   const std::vector<proven_threshold> results = naming_r(
       o.r, n, [&](std::int64_t i) { return grid[static_cast<std::size_t>(i)].estimate(); },
       [&] {
-        return proven_kappa_hat_sweep(grid, digits, o.max_digits, thread_count(o.threads),
+        return proven_kappa_hat_sweep(grid, digits, o.max_digits, sweep_workers_for(o.threads),
                                       [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
       });
   bar.finish();

@@ -15,6 +15,8 @@
 #include "chatter/model/parameters.hpp"
 #include "chatter/sweep/grid.hpp"
 #include "chatter/sweep/parallel.hpp"
+#include "chatter/sweep/shared_sweep.hpp"
+#include "chatter/sweep/wire.hpp"
 
 namespace chatter {
 
@@ -74,23 +76,47 @@ void brute_force_trajectory(const brute_force_settings<Real>& s, std::int64_t k,
   for (; written < s.record; ++written) out[written] = {Real(0), phase, end.state.w, end.last};
 }
 
-// Runs on `threads` threads; progress(done, total) after each kappa.
+template <real_number Real>
+void put(wire_writer& w, const diagram_point<Real>& p) {
+  put(w, p.flight_time);
+  put(w, p.phase);
+  put(w, p.w);
+  put(w, p.what);
+}
+template <real_number Real>
+void get(wire_reader& r, diagram_point<Real>& p) {
+  get(r, p.flight_time);
+  get(r, p.phase);
+  get(r, p.w);
+  get(r, p.what);
+}
+
+// Runs on the workers' threads and processes, one kappa an item (the same diagram for any count
+// of either); progress(done, total) after each kappa.
 template <real_number Real, class Progress>
-brute_force_diagram<Real> brute_force(const brute_force_settings<Real>& s, unsigned threads, Progress&& progress) {
+brute_force_diagram<Real> brute_force(const brute_force_settings<Real>& s, const sweep_workers& workers,
+                                      Progress&& progress) {
   if (s.transient < 0 || s.record < 1 || s.initial_conditions < 1) {
     throw error("brute force: transient >= 0, record >= 1 and initial conditions >= 1");
   }
   brute_force_diagram<Real> d{s, {}};
   d.points.resize(static_cast<std::size_t>(s.kappa.n * s.initial_conditions * s.record));
-  parallel_for(
-      s.kappa.n, threads,
+  const auto row = static_cast<std::size_t>(s.initial_conditions * s.record);  // the points of one kappa
+  shared_for(
+      s.kappa.n, workers,
       [&](std::int64_t k) {
         for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
           brute_force_trajectory(s, k, ic,
                                  &d.points[static_cast<std::size_t>((k * s.initial_conditions + ic) * s.record)]);
         }
       },
-      [&](std::int64_t done) { progress(done, s.kappa.n); });
+      progress,
+      [&](wire_writer& w, std::int64_t k) {
+        for (std::size_t j = 0; j < row; ++j) put(w, d.points[static_cast<std::size_t>(k) * row + j]);
+      },
+      [&](wire_reader& r, std::int64_t k) {
+        for (std::size_t j = 0; j < row; ++j) get(r, d.points[static_cast<std::size_t>(k) * row + j]);
+      });
   return d;
 }
 

@@ -51,6 +51,9 @@ struct proven_return {
   std::string reason;        // undecided: the decision that was not settled, and where
 };
 
+void put(wire_writer& w, const proven_return& x);
+void get(wire_reader& r, proven_return& x);
+
 // One run at `digits` decimal digits (on this thread).
 proven_return proven_return_number_at(const decimal_parameter& kappa, const decimal_parameter& r,
                                       std::int64_t max_return, int digits);
@@ -71,22 +74,17 @@ int next_rung_digits(const proven_return& failed, std::int64_t max_return);
 proven_return proven_return_number(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return,
                                    const precision_ladder& ladder);
 
-// Over a grid of kappa (each > 1) on `threads` threads, results by grid index; progress(done, total).
+// Over a grid of kappa (each > 1) on the workers' threads and processes, results by grid index;
+// progress(done, total).
 template <class Progress>
 std::vector<proven_return> proven_return_number_sweep(const std::vector<decimal_parameter>& kappa,
                                                       const decimal_parameter& r, std::int64_t max_return,
-                                                      const precision_ladder& ladder, unsigned threads,
+                                                      const precision_ladder& ladder, const sweep_workers& workers,
                                                       Progress&& progress) {
-  std::vector<proven_return> results(kappa.size());
-  const auto n = static_cast<std::int64_t>(kappa.size());
-  parallel_for(
-      n, threads,
-      [&](std::int64_t i) {
-        results[static_cast<std::size_t>(i)] =
-            proven_return_number(kappa[static_cast<std::size_t>(i)], r, max_return, ladder);
-      },
-      [&](std::int64_t done) { progress(done, n); });
-  return results;
+  return shared_results<proven_return>(
+      static_cast<std::int64_t>(kappa.size()), workers,
+      [&](std::int64_t i) { return proven_return_number(kappa[static_cast<std::size_t>(i)], r, max_return, ladder); },
+      progress);
 }
 
 }  // namespace chatter

@@ -13,6 +13,8 @@
 #include "chatter/analysis/threshold.hpp"
 #include "chatter/ball.hpp"
 #include "chatter/sweep/parallel.hpp"
+#include "chatter/sweep/shared_sweep.hpp"
+#include "chatter/sweep/wire.hpp"
 
 namespace chatter {
 
@@ -24,29 +26,32 @@ struct proven_threshold {
   int evaluations = 0;
 };
 
+void put(wire_writer& w, const proven_threshold& x);
+void get(wire_reader& r, proven_threshold& x);
+
 // A bracket of relative width 10^-target_digits (about), climbing from target_digits + 20
 // working digits to at most max_digits.
 proven_threshold proven_kappa_hat(const decimal_parameter& r, int target_digits, int max_digits);
 
-// Over a list of r on `threads` threads, results by index; progress(done, total) after each r.
+// Over a list of r on the workers' threads and processes, results by index; progress(done, total) after each r.
 // A chatter::error of one r is rethrown as item_error with that r's index.
 template <class Progress>
 std::vector<proven_threshold> proven_kappa_hat_sweep(const std::vector<decimal_parameter>& r, int target_digits,
-                                                     int max_digits, unsigned threads, Progress&& progress) {
-  std::vector<proven_threshold> results(r.size());
+                                                     int max_digits, const sweep_workers& workers,
+                                                     Progress&& progress) {
   const auto n = static_cast<std::int64_t>(r.size());
-  parallel_for(
-      n, n > 1 ? threads : 1U,
+  sweep_workers w = workers;
+  if (n == 1) w.threads = 1;
+  return shared_results<proven_threshold>(
+      n, w,
       [&](std::int64_t i) {
         try {
-          results[static_cast<std::size_t>(i)] =
-              proven_kappa_hat(r[static_cast<std::size_t>(i)], target_digits, max_digits);
+          return proven_kappa_hat(r[static_cast<std::size_t>(i)], target_digits, max_digits);
         } catch (const error& e) {
           throw item_error(i, e.what());
         }
       },
-      [&](std::int64_t done) { progress(done, n); });
-  return results;
+      progress);
 }
 
 }  // namespace chatter

@@ -37,6 +37,8 @@
 #include "chatter/real_types.hpp"
 #include "chatter/sweep/grid.hpp"
 #include "chatter/sweep/parallel.hpp"
+#include "chatter/sweep/shared_sweep.hpp"
+#include "chatter/sweep/wire.hpp"
 
 namespace chatter {
 
@@ -122,6 +124,42 @@ struct return_number_result {
   std::int64_t agreed = 0;  // impacts on which the two orbits agree within tol
 };
 
+// Over the wire between the processes of a sweep (sweep/wire.hpp).
+template <real_number Real>
+void put(wire_writer& w, const detachment_return<Real>& x) {
+  put(w, x.status);
+  put(w, x.R);
+  put(w, x.tau_inf);
+  put(w, x.period);
+  put(w, x.impacts);
+  put(w, x.reason);
+}
+template <real_number Real>
+void get(wire_reader& r, detachment_return<Real>& x) {
+  get(r, x.status);
+  get(r, x.R);
+  get(r, x.tau_inf);
+  get(r, x.period);
+  get(r, x.impacts);
+  get(r, x.reason);
+}
+template <real_number Low>
+void put(wire_writer& w, const return_number_result<Low>& x) {
+  put(w, x.kappa);
+  put(w, x.low);
+  put(w, x.high);
+  put(w, x.converged);
+  put(w, x.agreed);
+}
+template <real_number Low>
+void get(wire_reader& r, return_number_result<Low>& x) {
+  get(r, x.kappa);
+  get(r, x.low);
+  get(r, x.high);
+  get(r, x.converged);
+  get(r, x.agreed);
+}
+
 // The agreement tolerance of a Low orbit against a more precise one: sqrt(epsilon), half the
 // digits, so that agreement leaves no doubt and the parting is seen well before the low
 // orbit has lost everything.
@@ -185,13 +223,13 @@ return_number_result<Low> return_number(const Low& kappa, const Low& r, zeno_pol
   return out;
 }
 
-// The return number at each kappa (every kappa > 1) on `threads` threads, results by index
-// (bit-identical for any thread count); progress(done, total) after each kappa.
+// The return number at each kappa (every kappa > 1) on the workers' threads and processes,
+// results by index (bit-identical for any count of either); progress(done, total) after each kappa.
 // high_digits10 sets a run-time High precision (mpfr_dynamic) in every worker thread.
 template <real_number Low, real_number High, class Progress>
 std::vector<return_number_result<Low>> return_number_sweep(const std::vector<Low>& kappa, const Low& r,
                                                            zeno_policy policy, std::int64_t max_return,
-                                                           unsigned high_digits10, unsigned threads,
+                                                           unsigned high_digits10, const sweep_workers& workers,
                                                            Progress&& progress) {
   for (const Low& k : kappa) {
     if (!(k > Low(1))) throw error("return number: every kappa must be > 1 (a detachment phase)");
@@ -199,17 +237,13 @@ std::vector<return_number_result<Low>> return_number_sweep(const std::vector<Low
   if (!parameters<Low>::valid_r(r)) throw error(std::string("return number: ") + parameters<Low>::r_rule);
   require_accumulation_points(policy, "return number");
   const precision_scope<High> caller(high_digits10);
-  const auto n = static_cast<std::int64_t>(kappa.size());
-  std::vector<return_number_result<Low>> results(kappa.size());
-  parallel_for(
-      n, threads,
+  return shared_results<return_number_result<Low>>(
+      static_cast<std::int64_t>(kappa.size()), workers,
       [&](std::int64_t i) {
         const precision_scope<High> worker(high_digits10);
-        const auto k = static_cast<std::size_t>(i);
-        results[k] = return_number<Low, High>(kappa[k], r, policy, max_return);
+        return return_number<Low, High>(kappa[static_cast<std::size_t>(i)], r, policy, max_return);
       },
-      [&](std::int64_t done) { progress(done, n); });
-  return results;
+      progress);
 }
 
 // Bytes the low orbits of a sweep keep at once: an orbit of up to R_max + 1 states in each of

@@ -35,6 +35,8 @@
 #include "chatter/impact_map.hpp"
 #include "chatter/roots/bisection.hpp"
 #include "chatter/sweep/parallel.hpp"
+#include "chatter/sweep/shared_sweep.hpp"
+#include "chatter/sweep/wire.hpp"
 
 namespace chatter {
 
@@ -96,6 +98,21 @@ struct threshold_bracket {
   // The bracket is as narrow as asked.
   bool reached_width() const { return reason == root_stop::bracketed; }
 };
+
+template <real_number Real>
+void put(wire_writer& w, const threshold_bracket<Real>& x) {
+  put(w, x.below);
+  put(w, x.above);
+  put(w, x.evaluations);
+  put(w, x.reason);
+}
+template <real_number Real>
+void get(wire_reader& r, threshold_bracket<Real>& x) {
+  get(r, x.below);
+  get(r, x.above);
+  get(r, x.evaluations);
+  get(r, x.reason);
+}
 
 // Smallest kappa (> 1) at which the scan looks for the first change of side, and its step:
 // kappa_hat(r) lies in (1, 3) for r in [0.05, 0.95] (2.744 at r = 0.05, 1.063 at r = 0.95).
@@ -194,29 +211,29 @@ int threshold_bits(std::string_view name, int digits, std::string_view precision
   return bits;
 }
 
-// kappa_hat at each r on `threads` threads, brackets by index (bit-identical for any thread
-// count); progress(done, total) after each r, and for a single r within_one(fraction) as its
+// kappa_hat at each r on the workers' threads and processes, brackets by index (bit-identical
+// for any count of either); progress(done, total) after each r, and for a single r within_one(fraction) as its
 // bisection goes. digits10 sets a run-time precision (mpfr_dynamic) in every worker thread.
 // A chatter::error of one r is rethrown as item_error with that r's index.
 template <real_number Real, class Progress>
 std::vector<threshold_bracket<Real>> kappa_hat_sweep(const std::vector<Real>& r, int bits, unsigned digits10,
-                                                     unsigned threads, Progress&& progress,
+                                                     const sweep_workers& workers, Progress&& progress,
                                                      const std::function<void(double)>& within_one = {}) {
   const auto n = static_cast<std::int64_t>(r.size());
-  std::vector<threshold_bracket<Real>> brackets(r.size(), {Real(0), Real(0)});
-  parallel_for(
-      n, n > 1 ? threads : 1U,
+  sweep_workers w = workers;
+  if (n == 1) w.threads = 1;
+  return shared_results<threshold_bracket<Real>>(
+      n, w,
       [&](std::int64_t i) {
         const precision_scope<Real> worker(digits10);
         try {
-          brackets[static_cast<std::size_t>(i)] = kappa_hat<Real>(r[static_cast<std::size_t>(i)], bits, {},
-                                                                  n == 1 ? within_one : std::function<void(double)>());
+          return kappa_hat<Real>(r[static_cast<std::size_t>(i)], bits, {},
+                                 n == 1 ? within_one : std::function<void(double)>());
         } catch (const error& e) {
           throw item_error(i, e.what());
         }
       },
-      [&](std::int64_t done) { progress(done, n); });
-  return brackets;
+      progress, threshold_bracket<Real>{Real(0), Real(0)});
 }
 
 }  // namespace chatter

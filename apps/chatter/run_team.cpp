@@ -1,0 +1,81 @@
+#include "run_team.hpp"
+
+#include <iostream>
+#include <memory>
+#include <streambuf>
+#include <string>
+
+#include "chatter/error.hpp"
+#include "chatter/sweep/parallel.hpp"
+#ifdef CHATTER_WITH_MPI
+#include "chatter/sweep/mpi_team.hpp"
+#endif
+
+namespace chatter::cli {
+namespace {
+
+// Where the other ranks' standard output and error go.
+class null_buffer : public std::streambuf {
+ protected:
+  int_type overflow(int_type c) override { return traits_type::not_eof(c); }
+  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+std::streambuf*& real_error_stream() {
+  static std::streambuf* buffer = nullptr;
+  return buffer;
+}
+
+std::unique_ptr<process_team>& team() {
+  static std::unique_ptr<process_team> t;
+  return t;
+}
+
+}  // namespace
+
+void join_team([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
+#ifdef CHATTER_WITH_MPI
+  if (!mpi_team::launched()) return;
+  team() = std::make_unique<mpi_team>(argc, argv);
+  if (team()->rank() != 0) {
+    static null_buffer silent;
+    std::cout.rdbuf(&silent);
+    real_error_stream() = std::cerr.rdbuf(&silent);
+  }
+#endif
+}
+
+void end_failed_run([[maybe_unused]] int status, [[maybe_unused]] bool internal,
+                    [[maybe_unused]] const std::string& line) {
+#ifdef CHATTER_WITH_MPI
+  if (!team() || team()->size() == 1) return;
+  if (team()->rank() != 0) {
+    if (!internal) return;
+    std::ostream(real_error_stream()) << line << " (rank " << team()->rank() << ")\n";
+  }
+  std::cerr.flush();
+  mpi_team::abort(status);
+#endif
+}
+
+process_team* run_team() { return team().get(); }
+
+bool writes_output() { return !team() || team()->rank() == 0; }
+
+sweep_workers sweep_workers_for(int threads_option) { return {thread_count(threads_option), run_team()}; }
+
+void require_alone(std::string_view subcommand) {
+  if (team() && team()->size() > 1) {
+    throw error(std::string(subcommand) + " runs on one process: of the subcommands, mpirun -np " +
+                std::to_string(team()->size()) + " shares only bifurcation, return-number and threshold");
+  }
+}
+
+void require_work_for_team(std::int64_t items, std::string_view what) {
+  if (team() && team()->size() > items) {
+    throw error("mpirun -np " + std::to_string(team()->size()) + ": more processes than the " + std::to_string(items) +
+                " " + std::string(what) + " to share");
+  }
+}
+
+}  // namespace chatter::cli

@@ -1,0 +1,128 @@
+#include "chatter/sweep/mpi_team.hpp"
+
+#include <climits>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <mpi.h>
+
+namespace chatter {
+
+struct mpi_team::window {
+  std::int64_t counter = 0;  // rank 0's: the next unclaimed item
+  MPI_Win win = MPI_WIN_NULL;
+};
+
+namespace {
+
+void check(int status, const char* what) {
+  if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+}  // namespace
+
+bool mpi_team::launched() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK"}) {
+    if (std::getenv(name) != nullptr) return true;
+  }
+  return false;
+}
+
+mpi_team::mpi_team(int& argc, char**& argv) : counter_(std::make_unique<window>()) {
+  int provided = 0;
+  check(MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
+  if (provided < MPI_THREAD_SERIALIZED) throw std::runtime_error("MPI: the library does not serve threads");
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  const bool root = rank_ == 0;
+  check(MPI_Win_create(root ? &counter_->counter : nullptr, root ? sizeof(std::int64_t) : 0, sizeof(std::int64_t),
+                       MPI_INFO_NULL, MPI_COMM_WORLD, &counter_->win),
+        "MPI_Win_create");
+}
+
+mpi_team::~mpi_team() {
+  if (counter_->win != MPI_WIN_NULL) MPI_Win_free(&counter_->win);
+  MPI_Finalize();
+}
+
+void mpi_team::begin_sweep(std::int64_t n) {
+  const std::lock_guard<std::mutex> lock(guard_);
+  n_ = n;
+  MPI_Barrier(MPI_COMM_WORLD);  // the last sweep's claims are over everywhere
+  if (rank_ == 0) {
+    MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, counter_->win);
+    counter_->counter = 0;
+    MPI_Win_unlock(0, counter_->win);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+std::int64_t mpi_team::claim() {
+  const std::lock_guard<std::mutex> lock(guard_);
+  const std::int64_t one = 1;
+  std::int64_t next = 0;
+  MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, counter_->win);
+  MPI_Fetch_and_op(&one, &next, MPI_INT64_T, 0, 0, MPI_SUM, counter_->win);
+  MPI_Win_unlock(0, counter_->win);
+  return next < n_ ? next : n_;
+}
+
+std::vector<std::string> mpi_team::exchange(const std::string& mine, item_failure& failure) {
+  const std::lock_guard<std::mutex> lock(guard_);
+  // The failure of the lowest index: every rank's, then the owner's message to all.
+  const std::int64_t none = INT64_MAX;
+  const std::int64_t my_index = failure.what == item_failure::kind::none ? none : failure.index;
+  std::vector<std::int64_t> indices(static_cast<std::size_t>(size_));
+  MPI_Allgather(&my_index, 1, MPI_INT64_T, indices.data(), 1, MPI_INT64_T, MPI_COMM_WORLD);
+  int owner = -1;
+  for (int p = 0; p < size_; ++p) {
+    if (indices[static_cast<std::size_t>(p)] != none &&
+        (owner < 0 || indices[static_cast<std::size_t>(p)] < indices[static_cast<std::size_t>(owner)])) {
+      owner = p;
+    }
+  }
+  if (owner >= 0) {
+    int kind = static_cast<int>(failure.what);
+    std::string message = failure.message;
+    std::int64_t length = static_cast<std::int64_t>(message.size());
+    MPI_Bcast(&kind, 1, MPI_INT, owner, MPI_COMM_WORLD);
+    MPI_Bcast(&length, 1, MPI_INT64_T, owner, MPI_COMM_WORLD);
+    message.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(message.data(), static_cast<int>(length), MPI_CHAR, owner, MPI_COMM_WORLD);
+    failure = {static_cast<item_failure::kind>(kind), indices[static_cast<std::size_t>(owner)], message};
+    return {};
+  }
+  // The results: sizes, then the bytes (each rank's part below 2 GiB: MPI counts are int).
+  const auto my_size = static_cast<std::int64_t>(mine.size());
+  std::vector<std::int64_t> sizes(static_cast<std::size_t>(size_));
+  MPI_Allgather(&my_size, 1, MPI_INT64_T, sizes.data(), 1, MPI_INT64_T, MPI_COMM_WORLD);
+  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  std::int64_t total = 0;
+  for (int p = 0; p < size_; ++p) {
+    if (sizes[static_cast<std::size_t>(p)] > INT_MAX || total > INT_MAX - sizes[static_cast<std::size_t>(p)]) {
+      throw std::runtime_error("MPI: the results of one sweep exceed 2 GiB (split the grid)");
+    }
+    counts[static_cast<std::size_t>(p)] = static_cast<int>(sizes[static_cast<std::size_t>(p)]);
+    offsets[static_cast<std::size_t>(p)] = static_cast<int>(total);
+    total += sizes[static_cast<std::size_t>(p)];
+  }
+  std::string bytes(static_cast<std::size_t>(total), '\0');
+  MPI_Allgatherv(mine.data(), static_cast<int>(my_size), MPI_CHAR, bytes.data(), counts.data(), offsets.data(),
+                 MPI_CHAR, MPI_COMM_WORLD);
+  std::vector<std::string> parts;
+  parts.reserve(static_cast<std::size_t>(size_));
+  for (int p = 0; p < size_; ++p) {
+    parts.push_back(bytes.substr(static_cast<std::size_t>(offsets[static_cast<std::size_t>(p)]),
+                                 static_cast<std::size_t>(counts[static_cast<std::size_t>(p)])));
+  }
+  return parts;
+}
+
+void mpi_team::abort(int status) {
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::_Exit(status);
+}
+
+}  // namespace chatter
