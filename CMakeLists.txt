@@ -68,6 +68,7 @@ add_library(chatter
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
   src/io/argument_text.cpp
+  src/io/decimal_text.cpp
   src/io/precision_text.cpp
   src/io/real_text.cpp
   src/io/state_text.cpp

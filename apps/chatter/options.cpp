@@ -126,8 +126,9 @@ CLI::Option* add_figure(CLI::App& app, std::string& value, const std::string& he
 }
 
 CLI::Option* add_max_digits(CLI::App& app, int& value) {
-  return add_count(app, "--max-digits", value, 20, 100000,
-                   "With --precision auto: the most decimal digits the ladder tries (20 to 100000)")
+  return add_count(app, "--max-digits", value, min_ladder_digits, max_ladder_digits,
+                   "With --precision auto: the most decimal digits the ladder tries (" +
+                       std::to_string(min_ladder_digits) + " to " + std::to_string(max_ladder_digits) + ")")
       ->capture_default_str();
 }
 
@@ -152,45 +153,5 @@ CLI::Option* add_precision(CLI::App& app, std::string& value, precision_forms fo
           "PRECISION"))
       ->capture_default_str();
 }
-
-linear_grid<double> parse_grid_form(std::string_view option, const std::string& text, std::int64_t max_points) {
-  const std::string name(option);
-  linear_grid<double> g{0, 0, 1};
-  try {
-    g = parse_grid<double>(text);  // the form, N and its rules
-  } catch (const error& e) {
-    throw error(name + ": " + e.what());
-  }
-  if (g.n > max_points) {
-    throw error(name + " '" + text + "': at most " + std::to_string(max_points) + " grid points here");
-  }
-  return g;
-}
-
-std::vector<decimal_parameter> parse_decimal_values(std::string_view option, const std::string& text, bool grid_allowed,
-                                                    bool (*valid)(const ball&), const char* rule) {
-  const std::string name(option);
-  std::vector<decimal_parameter> values;
-  if (grid_allowed && text.find(':') != std::string::npos) {
-    const linear_grid<double> g = parse_grid_form(option, text, max_decimal_grid);
-    const auto c1 = text.find(':');
-    const auto c2 = text.find(':', c1 + 1);
-    values = decimal_grid(text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), g.n);
-  } else {
-    parse_option<double>(option, text);  // the decimal syntax
-    values = {{text, text, 0, 1}};
-  }
-  // Decimals of n digits are told apart from each other and from the bounds of the rules with about 3.4 n bits.
-  const precision_scope<ball> scope(static_cast<unsigned>(text.size() + 20));
-  const ball first = ball::from_decimal(values.front().first);
-  const ball last = ball::from_decimal(values.front().last);
-  if (!valid(first) || !valid(last)) throw error(name + " '" + text + "': " + rule);
-  if (values.size() > 1 && !(first < last)) throw error(name + " '" + text + "': the range must run upwards, A < B");
-  return values;
-}
-
-bool valid_kappa_enclosure(const ball& kappa) { return parameters<ball>::valid_kappa(kappa); }
-bool valid_r_enclosure(const ball& r) { return parameters<ball>::valid_r(r); }
-bool lifts_off_enclosure(const ball& kappa) { return kappa > ball(1); }
 
 }  // namespace chatter::cli

@@ -11,9 +11,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/chatter.hpp"
 #include "chatter/io/argument_text.hpp"
+#include "chatter/io/decimal_text.hpp"
 #include "chatter/io/grid_text.hpp"
 #include "chatter/io/precision_text.hpp"
 
@@ -102,19 +102,10 @@ template <real_number Real, class Rule>
 linear_grid<Real> parse_value_or_grid(std::string_view option, const std::string& text, Rule&& valid,
                                       std::string_view rule, std::int64_t max_points);
 
-// For --precision auto: the same forms as decimal texts, both ends on enclosures wide enough
-// to tell the decimals apart.
-inline constexpr std::int64_t max_decimal_grid = 1000000;
-std::vector<decimal_parameter> parse_decimal_values(std::string_view option, const std::string& text, bool grid_allowed,
-                                                    bool (*valid)(const ball&), const char* rule);
-bool valid_kappa_enclosure(const ball& kappa);  // kappa >= 0
-bool valid_r_enclosure(const ball& r);          // 0 < r < 1
-bool lifts_off_enclosure(const ball& kappa);    // kappa > 1
+// For --precision auto: the same forms as decimal texts, parse_decimal_values and its rules:
+// io/decimal_text.hpp.
 
 // ---------------------------------------------------------------- implementation of the templates
-
-// The form A:B:N and N's rules, at double (the ends are parsed again at Real by the caller).
-linear_grid<double> parse_grid_form(std::string_view option, const std::string& text, std::int64_t max_points);
 
 template <real_number Real, class Rule>
 linear_grid<Real> parse_value_or_grid(std::string_view option, const std::string& text, Rule&& valid,

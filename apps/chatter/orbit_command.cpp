@@ -54,21 +54,12 @@ std::vector<double> reduced_phases(const std::vector<step_result<ball>>& steps, 
 }
 
 void run_proven(const orbit_options& o, std::ostream& out) {
-  if (o.zeno == "underflow")
-    throw error("--zeno underflow: a floating-point artefact, not available with --precision auto");
-  if (o.impacts > 100000) {
-    throw error("-n " + std::to_string(o.impacts) + ": at most 100000 impacts with --precision auto");
-  }
-  auto one = [](std::string_view option, const std::string& text, bool (*valid)(const ball&), const char* rule) {
-    return parse_decimal_values(option, text, false, valid, rule).front();
-  };
+  check_proven_orbit("-n", o.impacts, "--zeno", zeno_policy_named(o.zeno), "--precision");
   proven_orbit_request q;
-  q.kappa = one("--kappa", o.kappa, valid_kappa_enclosure, parameters<double>::kappa_rule);
-  q.r = one("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
-  q.tau = one(
-      "--tau", o.tau, [](const ball&) { return true; }, "");
-  q.w = one(
-      "--w", o.w, [](const ball& w) { return !(w < ball(0)); }, "w must be >= 0");
+  q.kappa = parse_decimal_value("--kappa", o.kappa, valid_kappa_enclosure, parameters<double>::kappa_rule);
+  q.r = parse_decimal_value("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
+  q.tau = parse_decimal_value("--tau", o.tau, any_enclosure, "");
+  q.w = parse_decimal_value("--w", o.w, valid_velocity_enclosure, velocity_rule);
   q.impacts = o.impacts;
   q.policy = zeno_policy_named(o.zeno);
   q.inverse = o.inverse;
@@ -115,7 +106,7 @@ void run_proven(const orbit_options& o, std::ostream& out) {
 void run_orbit(const orbit_options& o, std::ostream& out, const CLI::App& app) {
   const precision_choice precision = parse_precision("--precision", o.precision, {.proven = true});
   reject_if_given(app, "--zeno", o.inverse, "accumulation points are met by the forward map only, not with --inverse");
-  reject_if_given(app, "--max-digits", !precision.proven(), "the ladder's limit needs --precision auto");
+  reject_if_given(app, "--max-digits", !precision.proven(), ladder_limit_rule("--precision"));
   if (precision.proven()) return run_proven(o, out);
   with_precision(precision, [&]<class Real>() {
     const impact_map<Real> map(parse_parameters<Real>(o.kappa, o.r));

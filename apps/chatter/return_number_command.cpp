@@ -99,7 +99,6 @@ struct return_number_points {
   }
 };
 
-constexpr const char* lift_off_rule = "every kappa must be > 1 (the return number needs a detachment phase)";
 constexpr double max_proven_impacts = 1e8;  // on balls an impact costs 40 us to 2 ms
 
 // Grid points times R_max, the impacts the run may have to take, against the limit stated in --help.
@@ -197,8 +196,7 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
 }
 
 void run_proven(const return_number_options& o, std::ostream& out) {
-  const decimal_parameter r =
-      parse_decimal_values("--r", o.r, false, valid_r_enclosure, parameters<double>::r_rule).front();
+  const decimal_parameter r = parse_decimal_value("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
   const std::vector<decimal_parameter> kappa =
       parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure, lift_off_rule);
   check_work(o, static_cast<std::int64_t>(kappa.size()), max_proven_impacts);
@@ -261,7 +259,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
 }  // namespace
 
 void run_return_number(const return_number_options& o, std::ostream& out, const CLI::App& app) {
-  reject_if_given(app, "--max-digits", o.precision != "auto", "the ladder's limit needs --precision auto");
+  reject_if_given(app, "--max-digits", o.precision != "auto", ladder_limit_rule("--precision"));
   if (o.precision == "auto") return run_proven(o, out);
   const auto pair = parse_precision_pair("--precision", o.precision);
   const precision_choice& low = pair.first;

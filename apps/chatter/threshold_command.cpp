@@ -104,11 +104,8 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   const std::vector<decimal_parameter> grid =
       parse_decimal_values("--r", o.r, true, valid_r_enclosure, parameters<double>::r_rule);
   if (!o.plot.empty() && grid.size() < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
-  const int digits = o.digits > 0 ? o.digits : 30;
-  if (digits + 20 > o.max_digits) {
-    throw error(fmt::format("--digits {}: needs at least {} working digits, more than --max-digits {}", digits,
-                            digits + 20, o.max_digits));
-  }
+  const int digits = o.digits > 0 ? o.digits : default_proven_threshold_digits;
+  check_proven_threshold_digits("--digits", digits, "--max-digits", o.max_digits);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("threshold");
@@ -152,7 +149,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
 void run_threshold(const threshold_options& o, std::ostream& out, const CLI::App& app) {
   const precision_choice p =
       as_runtime_mpfr(parse_precision("--precision", o.precision, {.mpfr_digits = true, .proven = true}));
-  reject_if_given(app, "--max-digits", !p.proven(), "the ladder's limit needs --precision auto");
+  reject_if_given(app, "--max-digits", !p.proven(), ladder_limit_rule("--precision"));
   if (p.proven()) return run_proven(o, out);
   const precision_scope<mpfr_dynamic> scope(p.digits10);
   with_precision<true>(p, [&]<class Real>() {
