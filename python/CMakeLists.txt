@@ -27,6 +27,7 @@ pybind11_add_module(chatter_python MODULE
   src/module.cpp
   src/convert.cpp
   src/batch.cpp
+  src/decimal_arguments.cpp
   src/map_bindings.cpp
   src/orbit_bindings.cpp
   src/threshold_bindings.cpp

@@ -48,6 +48,14 @@ inline py::object int_column(const std::vector<std::int64_t>& values, const std:
   return a;
 }
 
+// A bool result column of that shape (a Python bool where scalar).
+inline py::object bool_column(const std::vector<bool>& values, const std::vector<py::ssize_t>& shape, bool scalar) {
+  if (scalar) return py::bool_(values.front());
+  py::array_t<bool> a(shape);
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
 // A result column filled without the GIL: written in place into a float64 array of the given
 // shape in double (no second copy), kept as Real beyond and converted at the end.
 template <real_number Real>

@@ -1,11 +1,15 @@
 // return_number(): the return number R of the detachment trajectory at one kappa or an array of
-// them, in a precision checked against a higher one (the CLI's 'return-number' LOW,HIGH columns).
+// them, in a precision checked against a higher one (the CLI's 'return-number' LOW,HIGH columns),
+// or proven on balls with precision='auto' (its auto columns).
 #include <limits>
 
 #include "batch.hpp"
 #include "bindings.hpp"
+#include "chatter/analysis/proven_return_number.hpp"
 #include "chatter/analysis/return_number.hpp"
+#include "chatter/io/decimal_text.hpp"
 #include "convert.hpp"
+#include "decimal_arguments.hpp"
 
 namespace chatter::python {
 namespace {
@@ -13,16 +17,6 @@ namespace {
 struct return_number_columns {
   py::object kappa, R, status, converged, tau_inf, period, R_high, status_high, agreed;
 };
-
-constexpr const char* lift_off_rule = "every kappa must be > 1 (the return number needs a detachment phase)";
-
-// A bool column (a Python bool where scalar).
-py::object bool_column(const std::vector<bool>& v, const std::vector<py::ssize_t>& shape, bool scalar) {
-  if (scalar) return py::bool_(v.front());
-  py::array_t<bool> a(shape);
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
 
 template <real_number Low, real_number High>
 return_number_columns run_pair(const py::handle& kappa, const py::handle& r, std::int64_t max_impacts,
@@ -69,10 +63,61 @@ return_number_columns run_pair(const py::handle& kappa, const py::handle& r, std
           int_column(agreed, b.shape, b.scalar)};
 }
 
-return_number_columns return_number(const py::handle& kappa, const py::handle& r, const py::handle& precision,
-                                    const py::handle& max_impacts, const py::handle& threads) {
+// The CLI's --precision auto columns.
+struct proven_return_columns {
+  py::object kappa, R, status, proven, digits, tau_inf, tau_inf_radius, period, impacts, reason;
+};
+
+proven_return_columns run_proven(const py::handle& kappa, const py::handle& r, std::int64_t max_impacts, int max_digits,
+                                 unsigned threads) {
+  const decimal_parameter r_text =
+      parse_decimal_value("r", decimal_argument("r", r), valid_r_enclosure, parameters<double>::r_rule);
+  const decimal_batch b = read_decimal_batch("kappa", kappa);
+  std::vector<decimal_parameter> ks;
+  for (std::size_t i = 0; i < b.texts.size(); ++i) {
+    ks.push_back(
+        parse_decimal_value(element_name("kappa", b.scalar, i), b.texts[i], lifts_off_enclosure, lift_off_rule));
+  }
+  std::vector<proven_return> results;
+  std::vector<std::string> tau_inf, tau_inf_radius;
+  {
+    const py::gil_scoped_release free;
+    results = proven_return_number_sweep(ks, r_text, max_impacts, precision_ladder{max_digits, 0}, threads,
+                                         [](std::int64_t, std::int64_t) {});
+    for (const proven_return& x : results) {
+      const bool ret = x.proven && x.status == return_status::returned;
+      tau_inf.push_back(ret ? midpoint_text(x.tau_inf, 25) : "");
+      tau_inf_radius.push_back(ret ? radius_text(x.tau_inf) : "");
+    }
+  }
+  std::vector<std::int64_t> R, digits, period, impacts;
+  std::vector<std::string_view> status;
+  std::vector<bool> proven;
+  std::vector<std::string> reason;
+  for (const proven_return& x : results) {
+    const bool ret = x.proven && x.status == return_status::returned;
+    R.push_back(ret ? x.R : -1);
+    status.emplace_back(to_string(x.status));
+    proven.push_back(x.proven);
+    digits.push_back(x.digits);
+    period.push_back(ret ? x.period : -1);
+    impacts.push_back(x.impacts);
+    reason.push_back(x.reason);
+  }
+  return {text_column(b.texts, b.shape, b.scalar),        int_column(R, b.shape, b.scalar),
+          name_column(status, b.shape, b.scalar),         bool_column(proven, b.shape, b.scalar),
+          int_column(digits, b.shape, b.scalar),          text_column(tau_inf, b.shape, b.scalar),
+          text_column(tau_inf_radius, b.shape, b.scalar), int_column(period, b.shape, b.scalar),
+          int_column(impacts, b.shape, b.scalar),         text_column(reason, b.shape, b.scalar)};
+}
+
+py::object return_number(const py::handle& kappa, const py::handle& r, const py::handle& precision,
+                         const py::handle& max_impacts, const py::handle& threads, const py::handle& max_digits) {
   const std::int64_t r_max = whole_argument("max_impacts", max_impacts, 0, 1000000000);
   const auto t = thread_count(static_cast<int>(whole_argument("threads", threads, 0, 1024)));
+  const bool proven = argument_text(precision) == "auto";
+  const int ladder = max_digits_argument(max_digits, proven);
+  if (proven) return py::cast(run_proven(kappa, r, r_max, ladder, t));
   const std::string text = argument_text(precision);
   std::pair<precision_choice, precision_choice> pair;
   try {
@@ -83,7 +128,7 @@ return_number_columns return_number(const py::handle& kappa, const py::handle& r
   const precision_choice low = pair.first;
   const precision_choice high = pair.second;
   const precision_scope<mpfr_dynamic> scope(high.name == "mpfr" ? high.digits10 : 50U);
-  return with_precision<true>(low, [&]<class Low>() -> return_number_columns {
+  return py::cast(with_precision<true>(low, [&]<class Low>() -> return_number_columns {
     return with_precision<true>(high, [&]<class High>() -> return_number_columns {
       if constexpr (!std::is_same_v<Low, mpfr_dynamic> && !std::is_same_v<Low, mpfr50> &&
                     !std::is_same_v<High, mpfr50> && !std::is_same_v<High, double> &&
@@ -94,7 +139,7 @@ return_number_columns return_number(const py::handle& kappa, const py::handle& r
         throw error("precision '" + text + "': HIGH must have more bits than LOW");
       }
     });
-  });
+  }));
 }
 
 }  // namespace
@@ -118,14 +163,41 @@ void bind_return_number(py::module_& m) {
       .def_readonly("status_high", &return_number_columns::status_high,
                     "the HIGH orbit's outcome; 'stopped' where it parted from the LOW one")
       .def_readonly("agreed", &return_number_columns::agreed, "impacts on which the two orbits agree");
+  py::class_<proven_return_columns>(
+      m, "ProvenReturnNumbers",
+      "The return number proven on balls (precision='auto') at each kappa as the CLI's auto columns: arrays of "
+      "kappa's shape, or scalars for a scalar kappa. Integer columns hold -1 and the str columns '' where the "
+      "CLI leaves the field empty.")
+      .def_readonly("kappa", &proven_return_columns::kappa, "kappa as the decimal the run encloses (str)")
+      .def_readonly("R", &proven_return_columns::R, "the proven R where returned")
+      .def_readonly("status", &proven_return_columns::status, "returned, no-return (R > R_max, proven) or undecided")
+      .def_readonly("proven", &proven_return_columns::proven,
+                    "True iff the status was decided with every step on balls (agreement of two precisions never "
+                    "sets it)")
+      .def_readonly("digits", &proven_return_columns::digits,
+                    "working decimal digits of the deciding run (of the last one tried if undecided)")
+      .def_readonly("tau_inf", &proven_return_columns::tau_inf,
+                    "the accumulation point, every digit shown proven (to 1 unit in the last) (str)")
+      .def_readonly("tau_inf_radius", &proven_return_columns::tau_inf_radius, "its radius (str)")
+      .def_readonly("period", &proven_return_columns::period,
+                    "excitation periods of the periodic motion with repeated chattering")
+      .def_readonly("impacts", &proven_return_columns::impacts, "explicit impacts of the deciding run")
+      .def_readonly("reason", &proven_return_columns::reason,
+                    "why the last run was undecided (str; the CLI's CSV writes its commas as ';')");
   m.def("return_number", &return_number, py::arg("kappa"), py::arg("r"), py::kw_only(),
         py::arg("precision") = "double,quad", py::arg("max_impacts") = 10000, py::arg("threads") = 0,
+        py::arg("max_digits") = py::none(),
         "The return number R (the paper's Fig. 12) of the trajectory from the detachment point (tau_D, 0): its "
         "impacts before the first one in the invariant chattering region, computed in LOW and checked against HIGH "
         "(precision 'LOW,HIGH': LOW double, long-double or quad; HIGH long-double, quad, mpfr50 or mpfr:D with "
         "more bits), as the CLI's 'return-number'. kappa (> 1): a float (exact), a decimal string (read in LOW) or "
         "an array of them; max_impacts: R_max, larger R count as no return; threads: 0 for all cores. The GIL is "
-        "released while the orbits run.");
+        "released while the orbits run. Returns ReturnNumbers.\n\n"
+        "precision='auto' proves R on balls (Arb), as the CLI's --precision auto: kappa and r are decimals, a str "
+        "as typed, a float its exact binary value written out in full; every decision up to the answer is made on "
+        "enclosures, and a run that cannot decide one is repeated with more digits, up to max_digits (20 to "
+        "100000, default 20000; only with 'auto'). Returns ProvenReturnNumbers: the CLI's auto columns kappa, R, "
+        "status, proven, digits, tau_inf, tau_inf_radius, period, impacts, reason.");
 }
 
 }  // namespace chatter::python
