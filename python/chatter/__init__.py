@@ -8,6 +8,10 @@ Arguments are read as the command line reads its options: a float is its exact d
 decimal string is parsed in the computation's precision ('0.8' is the quad nearest 0.8 in quad),
 and a bad argument raises ValueError with the CLI's message. Results beyond double come back as
 mpmath.mpf at the precision's bits (decimal strings where mpmath is missing), never as floats.
+With precision='auto' orbit, return_number and kappa_hat are proven on balls: their parameters
+are decimals (a str as typed, a float its exact binary value in full) and their results the
+CLI's decimal strings, every digit shown proven (ProvenOrbit, ProvenReturnNumbers,
+ProvenThreshold).
 
     >>> import chatter
     >>> P = chatter.ImpactMap(kappa=1.8, r=0.8)

@@ -1,5 +1,5 @@
 # Type stubs of the chatter module (the binding in python/src).
-from typing import Any, Sequence, Union
+from typing import Any, Literal, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -12,6 +12,8 @@ Reals = Union[Real, Sequence[Real], npt.NDArray[Any]]
 # float in double; mpmath.mpf (or a decimal str without mpmath) beyond it.
 Number = Any
 Column = Union[Number, npt.NDArray[Any]]
+# precision='auto': decimal str with only the proven digits, one or an object array of them.
+Texts = Union[str, npt.NDArray[np.object_]]
 
 class StepResult:
     """One step of P or P^-1 for each state."""
@@ -61,6 +63,51 @@ class Orbit:
     def last(self) -> str: ...
     def __len__(self) -> int: ...
 
+class ProvenOrbit:
+    """An orbit proven on balls (precision='auto') as the CLI's auto columns, decimal str."""
+
+    @property
+    def tau(self) -> npt.NDArray[np.object_]: ...
+    @property
+    def tau_radius(self) -> npt.NDArray[np.object_]: ...
+    @property
+    def w(self) -> npt.NDArray[np.object_]: ...
+    @property
+    def w_radius(self) -> npt.NDArray[np.object_]: ...
+    @property
+    def flight_time(self) -> npt.NDArray[np.object_]: ...
+    @property
+    def flight_time_radius(self) -> npt.NDArray[np.object_]: ...
+    @property
+    def event(self) -> npt.NDArray[np.str_]: ...
+    @property
+    def tail_impacts(self) -> npt.NDArray[np.int64]: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def last(self) -> str: ...
+    @property
+    def digits(self) -> int: ...
+    @property
+    def proven(self) -> bool: ...
+    @property
+    def reason(self) -> str: ...
+    def __len__(self) -> int: ...
+
+@overload
+def orbit(
+    kappa: Real,
+    r: Real,
+    tau: Real = 0.0,
+    w: Real = 1.0,
+    *,
+    n: int,
+    zeno: str = "resolve",
+    precision: Literal["auto"],
+    inverse: bool = False,
+    max_digits: int | None = None,
+) -> ProvenOrbit: ...
+@overload
 def orbit(
     kappa: Real,
     r: Real,
@@ -71,6 +118,7 @@ def orbit(
     zeno: str = "resolve",
     precision: str = "double",
     inverse: bool = False,
+    max_digits: None = None,
 ) -> Orbit: ...
 
 class Threshold:
@@ -89,7 +137,32 @@ class Threshold:
     @property
     def evaluations(self) -> Union[int, npt.NDArray[np.int64]]: ...
 
-def kappa_hat(r: Reals, *, precision: str = "double", digits: int | None = None, threads: int = 0) -> Threshold: ...
+class ProvenThreshold:
+    """kappa_hat(r) enclosed on balls (precision='auto') as the CLI's auto columns."""
+
+    @property
+    def r(self) -> Texts: ...
+    @property
+    def kappa_hat(self) -> Texts: ...
+    @property
+    def digits(self) -> Union[int, npt.NDArray[np.int64]]: ...
+    @property
+    def below(self) -> Texts: ...
+    @property
+    def above(self) -> Texts: ...
+    @property
+    def evaluations(self) -> Union[int, npt.NDArray[np.int64]]: ...
+    @property
+    def proven(self) -> Union[bool, npt.NDArray[np.bool_]]: ...
+
+@overload
+def kappa_hat(
+    r: Reals, *, precision: Literal["auto"], digits: int | None = None, threads: int = 0, max_digits: int | None = None
+) -> ProvenThreshold: ...
+@overload
+def kappa_hat(
+    r: Reals, *, precision: str = "double", digits: int | None = None, threads: int = 0, max_digits: None = None
+) -> Threshold: ...
 
 class ReturnNumbers:
     """The return number at each kappa as the CLI's 'return-number' LOW,HIGH columns."""
@@ -113,8 +186,49 @@ class ReturnNumbers:
     @property
     def agreed(self) -> Union[int, npt.NDArray[np.int64]]: ...
 
+class ProvenReturnNumbers:
+    """The return number proven on balls (precision='auto') as the CLI's auto columns."""
+
+    @property
+    def kappa(self) -> Texts: ...
+    @property
+    def R(self) -> Union[int, npt.NDArray[np.int64]]: ...
+    @property
+    def status(self) -> Union[str, npt.NDArray[np.str_]]: ...
+    @property
+    def proven(self) -> Union[bool, npt.NDArray[np.bool_]]: ...
+    @property
+    def digits(self) -> Union[int, npt.NDArray[np.int64]]: ...
+    @property
+    def tau_inf(self) -> Texts: ...
+    @property
+    def tau_inf_radius(self) -> Texts: ...
+    @property
+    def period(self) -> Union[int, npt.NDArray[np.int64]]: ...
+    @property
+    def impacts(self) -> Union[int, npt.NDArray[np.int64]]: ...
+    @property
+    def reason(self) -> Texts: ...
+
+@overload
 def return_number(
-    kappa: Reals, r: Real, *, precision: str = "double,quad", max_impacts: int = 10000, threads: int = 0
+    kappa: Reals,
+    r: Real,
+    *,
+    precision: Literal["auto"],
+    max_impacts: int = 10000,
+    threads: int = 0,
+    max_digits: int | None = None,
+) -> ProvenReturnNumbers: ...
+@overload
+def return_number(
+    kappa: Reals,
+    r: Real,
+    *,
+    precision: str = "double,quad",
+    max_impacts: int = 10000,
+    threads: int = 0,
+    max_digits: None = None,
 ) -> ReturnNumbers: ...
 
 class LambdaMap:
