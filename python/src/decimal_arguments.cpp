@@ -33,6 +33,9 @@ constexpr long long max_binary_exponent = 1 << 16;
 
 std::string decimal_argument(std::string_view name, py::handle value) {
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::array>(value) && py::array::ensure(value).ndim() == 0) {
+    return decimal_argument(name, value.attr("item")());  // a 0-d array: its element
+  }
   if (PyObject_HasAttrString(value.ptr(), "_mpf_")) {
     const py::tuple t = value.attr("_mpf_");
     const auto man = t[1].cast<py::int_>();
@@ -46,7 +49,9 @@ std::string decimal_argument(std::string_view name, py::handle value) {
     throw error(std::string(name) + ": '" + argument_text(value) + "' is not a number or a decimal string");
   }
   if (PyFloat_Check(value.ptr()) == 0 && PyIndex_Check(value.ptr()) != 0) {
-    return py::str(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()))).cast<std::string>();
+    PyObject* whole = PyNumber_Index(value.ptr());
+    if (whole != nullptr) return py::str(py::reinterpret_steal<py::object>(whole)).cast<std::string>();
+    PyErr_Clear();  // no integer after all: read as a float below
   }
   if (PyFloat_Check(value.ptr()) == 0 && !PyObject_HasAttrString(value.ptr(), "__float__")) {
     throw error(std::string(name) + ": '" + argument_text(value) + "' is not a number or a decimal string");

@@ -170,3 +170,11 @@ def test_max_digits_needs_auto(call, cli):
     with pytest.raises(ValueError) as e:
         call()
     assert str(e.value) == expected == "max_digits: the ladder's limit needs precision auto"
+
+
+def test_numpy_scalars_and_zero_dimensional_arrays_are_their_values():
+    for value, text in [(np.array("1.3"), "1.3"), (np.int64(2), "2"), (np.array(2), "2"), (np.float32(1.5), "1.5"),
+                        (np.array(1.3), str(decimal.Decimal(1.3)))]:
+        assert chatter.return_number(value, "0.8", precision="auto", max_impacts=50).kappa == text
+    with pytest.raises(ValueError, match=r"^kappa: '.*' is not a number or a decimal string$"):
+        chatter.return_number(object(), "0.8", precision="auto")
