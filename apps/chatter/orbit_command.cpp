@@ -78,11 +78,10 @@ void run_proven(const orbit_options& o, std::ostream& out) {
     f.points(reduced_phases(p.steps, q.tau.enclose()), velocities, {0.1, 0.25, 0.8}, 1.5);
     save_figure(f, *figure_file);
   }
-  constexpr int shown = 25;  // at most; Arb prints only the digits the radius leaves correct
   if (o.summary) {
     out << fmt::format("impacts={} tau={} w={} event={} digits={} proven={}\n", p.end.steps,
-                       midpoint_text(p.end.state.tau, shown), midpoint_text(p.end.state.w, shown),
-                       to_string(p.end.last), p.digits, p.proven ? 1 : 0);
+                       proven_value_text(p.end.state.tau), proven_value_text(p.end.state.w), to_string(p.end.last),
+                       p.digits, p.proven ? 1 : 0);
   } else {
     fmt::memory_buffer buffer;
     fmt::format_to(
@@ -91,10 +90,9 @@ void run_proven(const orbit_options& o, std::ostream& out) {
         o.tau, radius_text(q.tau.enclose()), o.w, radius_text(q.w.enclose()));
     for (std::size_t i = 0; i < p.steps.size(); ++i) {
       const step_result<ball>& s = p.steps[i];
-      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{},{}\n", i + 1,
-                     midpoint_text(s.state.tau, shown), radius_text(s.state.tau), midpoint_text(s.state.w, shown),
-                     radius_text(s.state.w), midpoint_text(s.flight_time, shown), radius_text(s.flight_time),
-                     to_string(s.what), s.tail_impacts);
+      fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},{},{}\n", i + 1, proven_value_text(s.state.tau),
+                     radius_text(s.state.tau), proven_value_text(s.state.w), radius_text(s.state.w),
+                     proven_value_text(s.flight_time), radius_text(s.flight_time), to_string(s.what), s.tail_impacts);
     }
     out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
   }

@@ -224,7 +224,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
     for (char& c : reason)
       if (c == ',') c = ';';
     fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{},{},{},{}\n", k, ret ? std::to_string(x.R) : "",
-                   to_string(x.status), x.proven ? 1 : 0, x.digits, ret ? midpoint_text(x.tau_inf, 25) : "",
+                   to_string(x.status), x.proven ? 1 : 0, x.digits, ret ? proven_value_text(x.tau_inf) : "",
                    ret ? radius_text(x.tau_inf) : "", ret ? std::to_string(x.period) : "", x.impacts, reason);
     proven += x.proven;
     returned += ret;

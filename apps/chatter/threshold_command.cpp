@@ -122,8 +122,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     const proven_threshold& t = results[i];
     const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
-    // below and above are exact points: enough digits to show where they part and one more.
-    const std::string below = midpoint_text(t.below, digits + 6), above = midpoint_text(t.above, digits + 6);
+    const std::string below = bracket_end_text(t.below, digits), above = bracket_end_text(t.above, digits);
     const auto [prefix, shared] = common_decimal_prefix(below, above);
     const std::string r = grid[i].count == 1 ? grid[i].first : midpoint_text(grid[i].enclose(), 17);
     text += fmt::format("{},{},{},{},{},{},{}\n", r, prefix, shared, below, above, t.evaluations, t.proven ? 1 : 0);

@@ -79,9 +79,6 @@ struct proven_orbit_columns {
   std::string reason;
 };
 
-// The CLI's digits at most: Arb prints only those the radius leaves correct.
-constexpr int shown_digits = 25;
-
 proven_orbit_columns run_proven_orbit(const py::handle& kappa, const py::handle& r, const py::handle& tau,
                                       const py::handle& w, std::int64_t n, zeno_policy policy, bool inverse,
                                       int max_digits) {
@@ -109,11 +106,11 @@ proven_orbit_columns run_proven_orbit(const py::handle& kappa, const py::handle&
     times = {"0"};
     time_radii = {"0"};
     for (const step_result<ball>& s : p.steps) {
-      taus.push_back(midpoint_text(s.state.tau, shown_digits));
+      taus.push_back(proven_value_text(s.state.tau));
       tau_radii.push_back(radius_text(s.state.tau));
-      ws.push_back(midpoint_text(s.state.w, shown_digits));
+      ws.push_back(proven_value_text(s.state.w));
       w_radii.push_back(radius_text(s.state.w));
-      times.push_back(midpoint_text(s.flight_time, shown_digits));
+      times.push_back(proven_value_text(s.flight_time));
       time_radii.push_back(radius_text(s.flight_time));
     }
   }

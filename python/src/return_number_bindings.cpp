@@ -86,7 +86,7 @@ proven_return_columns run_proven(const py::handle& kappa, const py::handle& r, s
                                          [](std::int64_t, std::int64_t) {});
     for (const proven_return& x : results) {
       const bool ret = x.proven && x.status == return_status::returned;
-      tau_inf.push_back(ret ? midpoint_text(x.tau_inf, 25) : "");
+      tau_inf.push_back(ret ? proven_value_text(x.tau_inf) : "");
       tau_inf_radius.push_back(ret ? radius_text(x.tau_inf) : "");
     }
   }

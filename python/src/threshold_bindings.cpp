@@ -75,9 +75,8 @@ proven_threshold_columns run_proven(const py::handle& r, int digits, int max_dig
     results = proven_kappa_hat_sweep(rs, digits, max_digits, threads, [](std::int64_t, std::int64_t) {});
     for (const proven_threshold& t : results) {
       const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
-      // below and above are exact points: enough digits to show where they part and one more.
-      below.push_back(midpoint_text(t.below, digits + 6));
-      above.push_back(midpoint_text(t.above, digits + 6));
+      below.push_back(bracket_end_text(t.below, digits));
+      above.push_back(bracket_end_text(t.above, digits));
       const decimal_prefix p = common_decimal_prefix(below.back(), above.back());
       prefixes.push_back(p.text);
       shared.push_back(p.digits);

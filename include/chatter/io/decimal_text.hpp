@@ -1,9 +1,9 @@
 #pragma once
 // The arguments of the proven runs (the CLI's --precision auto, the Python module's
-// precision='auto'): each parameter is the decimal as the user wrote it, enclosed at every working
-// precision from its own digits (never through double). The rules of these runs live here once;
-// every message names the argument as its front end calls it ("--kappa" on the command line,
-// "kappa" in Python): "NAME 'TEXT': RULE".
+// precision='auto') and the texts of their results: each parameter is the decimal as the user
+// wrote it, enclosed at every working precision from its own digits (never through double). The
+// rules of these runs live here once; every message names the argument as its front end calls it
+// ("--kappa" on the command line, "kappa" in Python): "NAME 'TEXT': RULE".
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -60,5 +60,16 @@ void check_proven_orbit(std::string_view impacts_name, std::int64_t impacts, std
 inline constexpr int default_proven_threshold_digits = 30;
 void check_proven_threshold_digits(std::string_view digits_name, int digits, std::string_view max_digits_name,
                                    int max_digits);
+
+// ---------------------------------------------------------------- results as text
+
+// A value of a proven result: Arb writes only the digits the radius leaves correct (to one unit
+// in the last), at most proven_shown_digits; its radius: radius_text.
+inline constexpr int proven_shown_digits = 25;
+std::string proven_value_text(const ball& x);
+
+// An end of kappa_hat's proven bracket, an exact point: digits + 6 significant digits, enough to
+// show where the two ends part and one more.
+std::string bracket_end_text(const ball& end, int digits);
 
 }  // namespace chatter
