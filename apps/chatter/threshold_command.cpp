@@ -106,11 +106,8 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   const std::vector<decimal_parameter> grid =
       parse_decimal_values("--r", o.r, true, valid_r_enclosure, parameters<double>::r_rule);
   if (!o.plot.empty() && grid.size() < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
-  const int digits = o.digits > 0 ? o.digits : 30;
-  if (digits + 20 > o.max_digits) {
-    throw error(fmt::format("--digits {}: needs at least {} working digits, more than --max-digits {}", digits,
-                            digits + 20, o.max_digits));
-  }
+  const int digits = o.digits > 0 ? o.digits : default_proven_threshold_digits;
+  check_proven_threshold_digits("--digits", digits, "--max-digits", o.max_digits);
   const auto n = static_cast<std::int64_t>(grid.size());
   require_work_for_team(n, "values of r");
   std::unique_ptr<output_file> file = open_output(o.out);
@@ -128,8 +125,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     const proven_threshold& t = results[i];
     const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
-    // below and above are exact points: enough digits to show where they part and one more.
-    const std::string below = midpoint_text(t.below, digits + 6), above = midpoint_text(t.above, digits + 6);
+    const std::string below = bracket_end_text(t.below, digits), above = bracket_end_text(t.above, digits);
     const auto [prefix, shared] = common_decimal_prefix(below, above);
     const std::string r = grid[i].count == 1 ? grid[i].first : midpoint_text(grid[i].enclose(), 17);
     text += fmt::format("{},{},{},{},{},{},{}\n", r, prefix, shared, below, above, t.evaluations, t.proven ? 1 : 0);
@@ -155,7 +151,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
 void run_threshold(const threshold_options& o, std::ostream& out, const CLI::App& app) {
   const precision_choice p =
       as_runtime_mpfr(parse_precision("--precision", o.precision, {.mpfr_digits = true, .proven = true}));
-  reject_if_given(app, "--max-digits", !p.proven(), "the ladder's limit needs --precision auto");
+  reject_if_given(app, "--max-digits", !p.proven(), ladder_limit_rule("--precision"));
   if (p.proven()) return run_proven(o, out);
   const precision_scope<mpfr_dynamic> scope(p.digits10);
   with_precision<true>(p, [&]<class Real>() {

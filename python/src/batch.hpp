@@ -48,7 +48,7 @@ inline py::object int_column(const std::vector<std::int64_t>& values, const std:
   return a;
 }
 
-// A bool column of that shape (a Python bool where scalar).
+// A bool result column of that shape (a Python bool where scalar).
 inline py::object bool_column(const std::vector<bool>& values, const std::vector<py::ssize_t>& shape, bool scalar) {
   if (scalar) return py::bool_(values.front());
   py::array_t<bool> a(shape);
