@@ -78,6 +78,33 @@ CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what) {
                        ", 0 to 1024 (default 0: all cores); the result does not depend on it");
 }
 
+CLI::Option* add_part(CLI::App& app, std::string& value, const std::string& items) {
+  return add_text(app, "--part", value,
+                  "K/M: only the K-th of M consecutive blocks of the " + items +
+                      " (the blocks' rows, joined in order, are the whole output)");
+}
+
+sweep_part parse_part(const std::string& text, std::int64_t n, const std::string& items) {
+  if (text.empty()) return {};
+  const auto slash = text.find('/');
+  if (slash == std::string::npos)
+    throw error("--part '" + text + "': expected K/M, the K-th of M blocks (1 <= K <= M)");
+  sweep_part p;
+  p.m = parse_whole("--part", text.substr(slash + 1), 1, 1000000);
+  p.k = parse_whole("--part", text.substr(0, slash), 1, p.m);
+  if (p.m > n) {
+    throw error("--part '" + text + "': " + std::to_string(p.m) + " blocks of " + std::to_string(n) + " " + items +
+                ": at most one block per value");
+  }
+  return p;
+}
+
+void reject_plot_of_part(const std::string& plot, const sweep_part& part) {
+  if (!plot.empty() && !part.whole()) {
+    throw error("--plot '" + plot + "': draws the whole sweep, not a --part (draw it from the joined output)");
+  }
+}
+
 namespace {
 const std::vector<std::string> zeno_names(std::begin(zeno_policy_names), std::end(zeno_policy_names));
 }  // namespace

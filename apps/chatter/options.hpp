@@ -56,6 +56,27 @@ CLI::Option* add_r(CLI::App& app, std::string& value, const std::string& help = 
 inline constexpr int max_threads = 1024;
 CLI::Option* add_threads(CLI::App& app, int& value, const std::string& what = "");
 
+// --part K/M: the K-th of M consecutive blocks of a sweep's items, items [(K-1) n / M, K n / M),
+// for a sweep run in pieces (a batch array's tasks, or one after another): the pieces' rows,
+// joined in order under one header, are the whole sweep's output.
+struct sweep_part {
+  std::int64_t k = 1;
+  std::int64_t m = 1;
+  std::int64_t first(std::int64_t n) const { return (k - 1) * n / m; }
+  std::int64_t end(std::int64_t n) const { return k * n / m; }
+  bool whole() const { return m == 1; }
+};
+CLI::Option* add_part(CLI::App& app, std::string& value, const std::string& items);
+// The part named by the option's text (empty: the whole sweep) of a sweep of n `items`.
+sweep_part parse_part(const std::string& text, std::int64_t n, const std::string& items);
+// --plot draws a whole sweep: with a part, an error.
+void reject_plot_of_part(const std::string& plot, const sweep_part& part);
+template <class T>
+std::vector<T> part_of(const std::vector<T>& all, const sweep_part& p) {
+  const auto n = static_cast<std::int64_t>(all.size());
+  return std::vector<T>(all.begin() + p.first(n), all.begin() + p.end(n));
+}
+
 // --zeno resolve | stall | underflow; help says where it applies.
 CLI::Option* add_zeno(CLI::App& app, std::string& value, const std::string& help);
 zeno_policy zeno_policy_named(std::string_view name);

@@ -42,6 +42,7 @@ void setup_return_number(CLI::App& app, return_number_options& o) {
       ->capture_default_str();
   add_max_digits(app, o.max_digits);
   add_threads(app, o.threads);
+  add_part(app, o.part, "kappa grid");
   add_output(app, "--out", o.out, "Write the CSV here instead of standard output");
   add_figure(app, o.plot, "Draw log10(1 + R) against kappa (the paper's Fig. 12) as PNG or SVG");
   app.footer(
@@ -132,25 +133,28 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
   const linear_grid<Low> grid = parse_value_or_grid<Low>(
       "--kappa", o.kappa, [](const Low& k) { return k > Low(1) && is_finite(k); }, lift_off_rule, max_decimal_grid);
   check_work(o, grid.n, max_impacts_total);
-  require_work_for_team(grid.n, "kappa values");
+  const sweep_part part = parse_part(o.part, grid.n, "kappa values");
+  reject_plot_of_part(o.plot, part);
+  const std::vector<Low> kappas = part_of(grid.points(), part);
+  const auto count = static_cast<std::int64_t>(kappas.size());
+  require_work_for_team(count, "kappa values");
   const unsigned threads = thread_count(o.threads);
-  check_memory<Low>(o, grid.n, threads);
+  check_memory<Low>(o, count, threads);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("return-number");
   // One kappa: progress within its orbits; a grid: kappa by kappa.
   const std::vector<return_number_result<Low>> results =
-      grid.n == 1
-          ? std::vector<return_number_result<Low>>{[&] {
-              const precision_scope<High> scope(high_digits);
-              const return_number_result<Low> one = return_number<Low, High>(
-                  grid.first, r, zeno_policy::resolve, o.max_impacts, [&](double f) { bar.update_fraction(f); });
-              bar.update_fraction(1);
-              return one;
-            }()}
-          : return_number_sweep<Low, High>(grid.points(), r, zeno_policy::resolve, o.max_impacts, high_digits,
-                                           sweep_workers_for(o.threads),
-                                           [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
+      grid.n == 1 ? std::vector<return_number_result<Low>>{[&] {
+        const precision_scope<High> scope(high_digits);
+        const return_number_result<Low> one = return_number<Low, High>(
+            grid.first, r, zeno_policy::resolve, o.max_impacts, [&](double f) { bar.update_fraction(f); });
+        bar.update_fraction(1);
+        return one;
+      }()}
+                  : return_number_sweep<Low, High>(
+                        kappas, r, zeno_policy::resolve, o.max_impacts, high_digits, sweep_workers_for(o.threads),
+                        [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
   bar.finish();
 
   fmt::memory_buffer text;
@@ -200,8 +204,11 @@ void run_pair(const return_number_options& o, unsigned high_digits, std::ostream
 
 void run_proven(const return_number_options& o, std::ostream& out) {
   const decimal_parameter r = parse_decimal_value("--r", o.r, valid_r_enclosure, parameters<double>::r_rule);
-  const std::vector<decimal_parameter> kappa =
+  const std::vector<decimal_parameter> whole =
       parse_decimal_values("--kappa", o.kappa, true, lifts_off_enclosure, lift_off_rule);
+  const sweep_part part = parse_part(o.part, static_cast<std::int64_t>(whole.size()), "kappa values");
+  reject_plot_of_part(o.plot, part);
+  const std::vector<decimal_parameter> kappa = part_of(whole, part);
   check_work(o, static_cast<std::int64_t>(kappa.size()), max_proven_impacts);
   require_work_for_team(static_cast<std::int64_t>(kappa.size()), "kappa values");
   std::unique_ptr<output_file> file = open_output(o.out);

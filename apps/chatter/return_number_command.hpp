@@ -15,6 +15,7 @@ struct return_number_options {
   std::string precision = "double,quad";
   int max_digits = 20000;  // --precision auto: the ladder's last rung
   int threads = 0;
+  std::string part;  // K/M: one block of the grid
   std::string plot;
   std::string out;
 };

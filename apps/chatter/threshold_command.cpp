@@ -24,6 +24,7 @@ void setup_threshold(CLI::App& app, threshold_options& o) {
   add_count(app, "--digits", o.digits, 1, 100000,
             "Bisect to this many significant digits, 1 to 100000 (default: what the precision supports)");
   add_threads(app, o.threads, "a grid of r");
+  add_part(app, o.part, "r grid");
   add_output(app, "--out", o.out, "Write the CSV here instead of standard output");
   add_figure(app, o.plot, "Draw the curve kappa_hat(r) (needs --r A:B:N) as PNG or SVG");
   app.footer(
@@ -62,28 +63,34 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
       parse_value_or_grid<Real>("--r", o.r, parameters<Real>::valid_r, parameters<Real>::r_rule, max_decimal_grid);
   if (!o.plot.empty() && grid.n < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
   const int bits = threshold_bits<Real>("--digits", o.digits, o.precision);
-  require_work_for_team(grid.n, "values of r");
+  const sweep_part part = parse_part(o.part, grid.n, "values of r");
+  reject_plot_of_part(o.plot, part);
+  const std::int64_t first = part.first(grid.n);
+  const std::vector<Real> rs_part = part_of(grid.points(), part);
+  const auto count = static_cast<std::int64_t>(rs_part.size());
+  require_work_for_team(count, "values of r");
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("threshold");
   // One r: progress within its bisection; a grid: r by r.
   const std::vector<threshold_bracket<Real>> brackets = naming_r(
-      o.r, grid.n, [&](std::int64_t i) { return static_cast<double>(grid[i]); },
+      o.r, grid.n, [&](std::int64_t i) { return static_cast<double>(grid[first + i]); },
       [&] {
         return kappa_hat_sweep<Real>(
-            grid.points(), bits, digits10, sweep_workers_for(o.threads),
+            rs_part, bits, digits10, sweep_workers_for(o.threads),
             [&](std::int64_t done, std::int64_t total) { bar.update(done, total); },
             [&](double f) { bar.update_fraction(f); });
       });
   bar.finish();
   std::string text = "r,kappa_hat,digits,below,above,evaluations\n";
   std::vector<double> rs, ks;
-  for (std::int64_t i = 0; i < grid.n; ++i) {
+  for (std::int64_t i = 0; i < count; ++i) {
     const threshold_bracket<Real>& b = brackets[static_cast<std::size_t>(i)];
+    const Real& r = rs_part[static_cast<std::size_t>(i)];
     const std::string below = format_real(b.below), above = format_real(b.above);
     const auto [prefix, digits] = common_decimal_prefix(below, above);
-    text += fmt::format("{},{},{},{},{},{}\n", format_real(grid[i]), prefix, digits, below, above, b.evaluations);
-    rs.push_back(static_cast<double>(grid[i]));
+    text += fmt::format("{},{},{},{},{},{}\n", format_real(r), prefix, digits, below, above, b.evaluations);
+    rs.push_back(static_cast<double>(r));
     ks.push_back(static_cast<double>(b.estimate()));
   }
   if (figure_file) {
@@ -103,8 +110,11 @@ void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out)
 }
 
 void run_proven(const threshold_options& o, std::ostream& out) {
-  const std::vector<decimal_parameter> grid =
+  const std::vector<decimal_parameter> whole =
       parse_decimal_values("--r", o.r, true, valid_r_enclosure, parameters<double>::r_rule);
+  const sweep_part part = parse_part(o.part, static_cast<std::int64_t>(whole.size()), "values of r");
+  reject_plot_of_part(o.plot, part);
+  const std::vector<decimal_parameter> grid = part_of(whole, part);
   if (!o.plot.empty() && grid.size() < 2) throw error("--plot '" + o.plot + "': the curve needs a grid --r A:B:N");
   const int digits = o.digits > 0 ? o.digits : default_proven_threshold_digits;
   check_proven_threshold_digits("--digits", digits, "--max-digits", o.max_digits);
@@ -114,7 +124,8 @@ void run_proven(const threshold_options& o, std::ostream& out) {
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("threshold");
   const std::vector<proven_threshold> results = naming_r(
-      o.r, n, [&](std::int64_t i) { return grid[static_cast<std::size_t>(i)].estimate(); },
+      o.r, static_cast<std::int64_t>(whole.size()),
+      [&](std::int64_t i) { return grid[static_cast<std::size_t>(i)].estimate(); },
       [&] {
         return proven_kappa_hat_sweep(grid, digits, o.max_digits, sweep_workers_for(o.threads),
                                       [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });

@@ -13,6 +13,7 @@ struct threshold_options {
   int digits = 0;          // significant digits to bisect to (0: what the precision supports; 30 with auto)
   int max_digits = 20000;  // --precision auto: the ladder's last rung
   int threads = 0;
+  std::string part;  // K/M: one block of the grid
   std::string plot;
   std::string out;
 };

@@ -1,5 +1,7 @@
 #include "chatter/sweep/mpi_team.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cstdlib>
 #include <stdexcept>
@@ -10,12 +12,13 @@
 
 namespace chatter {
 
-struct mpi_team::window {
-  std::int64_t counter = 0;  // rank 0's: the next unclaimed item
-  MPI_Win win = MPI_WIN_NULL;
-};
-
 namespace {
+
+// The messages of the claims: another rank asks, rank 0 answers with an item, a rank says it
+// has claimed its last.
+constexpr int claim_tag = 1;
+constexpr int item_tag = 2;
+constexpr int done_tag = 3;
 
 void check(int status, const char* what) {
   if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
@@ -30,47 +33,71 @@ bool mpi_team::launched() {
   return false;
 }
 
-mpi_team::mpi_team(int& argc, char**& argv) : counter_(std::make_unique<window>()) {
+mpi_team::mpi_team(int& argc, char**& argv) {
   int provided = 0;
   check(MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
   if (provided < MPI_THREAD_SERIALIZED) throw std::runtime_error("MPI: the library does not serve threads");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  const bool root = rank_ == 0;
-  check(MPI_Win_create(root ? &counter_->counter : nullptr, root ? sizeof(std::int64_t) : 0, sizeof(std::int64_t),
-                       MPI_INFO_NULL, MPI_COMM_WORLD, &counter_->win),
-        "MPI_Win_create");
 }
 
 mpi_team::~mpi_team() {
-  if (counter_->win != MPI_WIN_NULL) MPI_Win_free(&counter_->win);
+  if (server_.joinable()) server_.join();
   MPI_Finalize();
 }
 
 void mpi_team::begin_sweep(std::int64_t n) {
   const std::lock_guard<std::mutex> lock(guard_);
+  MPI_Barrier(MPI_COMM_WORLD);  // the last sweep is over everywhere
   n_ = n;
-  MPI_Barrier(MPI_COMM_WORLD);  // the last sweep's claims are over everywhere
   if (rank_ == 0) {
-    MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, counter_->win);
-    counter_->counter = 0;
-    MPI_Win_unlock(0, counter_->win);
+    next_ = 0;
+    if (size_ > 1) server_ = std::thread([this] { serve_claims(); });
   }
-  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+void mpi_team::serve_claims() {
+  int done = 0;
+  while (done < size_ - 1) {
+    int waiting = 0;
+    MPI_Status status;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+    if (waiting == 0) {
+      // Items take milliseconds to minutes: a claim may wait this long, and the server costs
+      // no core while the ranks compute.
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      continue;
+    }
+    char empty = 0;
+    MPI_Recv(&empty, 0, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (status.MPI_TAG == done_tag) {
+      ++done;
+    } else {
+      const std::int64_t i = std::min(next_.fetch_add(1), n_);
+      MPI_Send(&i, 1, MPI_INT64_T, status.MPI_SOURCE, item_tag, MPI_COMM_WORLD);
+    }
+  }
 }
 
 std::int64_t mpi_team::claim() {
+  if (rank_ == 0) return std::min(next_.fetch_add(1), n_);
   const std::lock_guard<std::mutex> lock(guard_);
-  const std::int64_t one = 1;
-  std::int64_t next = 0;
-  MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, counter_->win);
-  MPI_Fetch_and_op(&one, &next, MPI_INT64_T, 0, 0, MPI_SUM, counter_->win);
-  MPI_Win_unlock(0, counter_->win);
-  return next < n_ ? next : n_;
+  char empty = 0;
+  std::int64_t i = 0;
+  MPI_Send(&empty, 0, MPI_CHAR, 0, claim_tag, MPI_COMM_WORLD);
+  MPI_Recv(&i, 1, MPI_INT64_T, 0, item_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return i;
 }
 
 std::vector<std::string> mpi_team::exchange(const std::string& mine, item_failure& failure) {
   const std::lock_guard<std::mutex> lock(guard_);
+  // Claims are over: this rank's threads have stopped; rank 0's server stops when all have.
+  if (rank_ != 0) {
+    char empty = 0;
+    MPI_Send(&empty, 0, MPI_CHAR, 0, done_tag, MPI_COMM_WORLD);
+  } else if (server_.joinable()) {
+    server_.join();
+  }
   // The failure of the lowest index: every rank's, then the owner's message to all.
   const std::int64_t none = INT64_MAX;
   const std::int64_t my_index = failure.what == item_failure::kind::none ? none : failure.index;

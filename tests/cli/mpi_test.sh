@@ -33,6 +33,23 @@ same "threshold" threshold --r 0.6:0.9:6
 same "threshold mpfr:25" threshold --r 0.7:0.9:3 --precision mpfr:25 --digits 15
 same "threshold auto" threshold --r 0.7:0.9:3 --precision auto --digits 12
 
+"$chatter" return-number --kappa 1.3:1.5:4 --r 0.8 --precision auto --max-impacts 300 2>/dev/null >"$tmp/alone"
+on_ranks 1 return-number --kappa 1.3:1.5:4 --r 0.8 --precision auto --max-impacts 300 2>/dev/null >"$tmp/one"
+cmp -s "$tmp/alone" "$tmp/one" && pass || fail "mpirun -np 1 differs from a run alone"
+
+# The SLURM example without SLURM: three array tasks on two ranks each, one of them run twice (a
+# resubmitted job skips it), joined: the sweep run whole.
+examples=$(dirname "$0")/../../examples/slurm
+for task in 1 2 3 2; do
+  CHATTER=$chatter GRID=1.3:1.5:7 OUT=$tmp/parts SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_ID=$task SLURM_CPUS_PER_TASK=1 \
+    LAUNCH="$mpirun --quiet -np 2" bash "$examples/return_numbers.sbatch" >>"$tmp/tasks" 2>/dev/null
+done
+bash "$examples/join_parts.sh" "$tmp/parts" 3 >"$tmp/joined"
+"$chatter" return-number --kappa 1.3:1.5:7 --r 0.8 --precision auto 2>/dev/null >"$tmp/whole"
+cmp -s "$tmp/joined" "$tmp/whole" && pass || fail "the SLURM example's joined blocks differ from the whole sweep"
+grep -q "block 2 of 3: done" "$tmp/tasks" && pass || fail "a resubmitted task did not skip its block"
+bash "$examples/join_parts.sh" "$tmp/parts" 4 >/dev/null 2>&1 && fail "join_parts joined with blocks missing" || pass
+
 # Files: rank 0 writes the same file as one process; the summary on stderr appears once.
 "$chatter" return-number --kappa 1.3:1.5:12 --r 0.8 --out "$tmp/alone.csv" 2>/dev/null
 on_ranks 2 return-number --kappa 1.3:1.5:12 --r 0.8 --out "$tmp/ranks.csv" 2>"$tmp/err"

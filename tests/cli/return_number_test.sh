@@ -37,4 +37,26 @@ expect_error_saying "threshold r near 1" "^error: --r '0.9999999999999999': .*ka
 expect_error_saying "threshold grid point near 1" "--r '0.98:0.9999999999999999:3' at r = 0.9999999999999999: " "" \
   threshold --r 0.98:0.9999999999999999:3 --precision double
 
+# --part K/M: the blocks' rows, joined in order under one header, are the whole sweep's output.
+parts_join() {  # parts_join args...: the three blocks of a sweep, joined
+  local k
+  for k in 1 2 3; do "$chatter" "$@" --part "$k/3" >"$tmp/p$k" 2>/dev/null; done
+  cat "$tmp/p1"
+  tail -n +2 "$tmp/p2"
+  tail -n +2 "$tmp/p3"
+}
+for args in "return-number --kappa 1.3:1.5:8 --r 0.8" "return-number --kappa 1.3:1.5:5 --r 0.8 --precision auto --max-impacts 400" \
+  "threshold --r 0.6:0.9:5" "threshold --r 0.7:0.9:4 --precision auto --digits 12"; do
+  # shellcheck disable=SC2086
+  if [ "$(parts_join $args)" = "$("$chatter" $args 2>/dev/null)" ]; then pass; else fail "--part blocks of '$args' differ from the whole"; fi
+done
+[ "$("$chatter" return-number --kappa 1.3:1.5:8 --r 0.8 --part 1/1 2>/dev/null)" = "$("$chatter" return-number --kappa 1.3:1.5:8 --r 0.8 2>/dev/null)" ] &&
+  pass || fail "--part 1/1 is the whole sweep"
+expect_error_saying "part beyond the blocks" "--part: '4' is not a whole number from 1 to 3" "" return-number --kappa 1.3:1.5:3 --r 0.8 --part 4/3
+expect_error_saying "more blocks than values" "--part '1/5': 5 blocks of 3 kappa values" "" return-number --kappa 1.3:1.5:3 --r 0.8 --part 1/5
+expect_error_saying "part without a slash" "--part 'x': expected K/M" "" threshold --r 0.6:0.9:3 --part x
+expect_error_saying "part zero" "--part: '0' is not a whole number" "" threshold --r 0.6:0.9:3 --part 0/3
+expect_error_saying "part with a figure" "--plot '$tmp/x.png': draws the whole sweep" "" return-number --kappa 1.3:1.5:3 --r 0.8 --part 1/3 --plot "$tmp/x.png"
+expect_error_saying "part of a proven sweep with a figure" "draws the whole sweep" "" threshold --r 0.6:0.9:3 --precision auto --part 2/3 --plot "$tmp/x.png"
+
 finish

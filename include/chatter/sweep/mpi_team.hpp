@@ -1,10 +1,13 @@
 #pragma once
-// The MPI ranks of a run started by mpirun (or srun) as a process_team: items are claimed from
-// a counter on rank 0 by one-sided atomics (MPI_Fetch_and_op), results exchanged by
-// all-gathers. Built as the library chatter_mpi where MPI is found.
+// The MPI ranks of a run started by mpirun (or srun) as a process_team: rank 0 keeps the counter
+// of a sweep's items and, in a thread of its own, answers the other ranks' claims; results are
+// exchanged by all-gathers. (One-sided atomics would need rank 0 to enter MPI to progress,
+// which it does not while it computes an item.) Built as the library chatter_mpi where MPI is
+// found.
+#include <atomic>
 #include <cstdint>
-#include <memory>
 #include <mutex>
+#include <thread>
 
 #include "chatter/sweep/process_team.hpp"
 
@@ -16,8 +19,8 @@ class mpi_team final : public process_team {
   // Without one the program runs alone and never initialises MPI.
   static bool launched();
 
-  // MPI_Init_thread (MPI_THREAD_SERIALIZED: every MPI call goes through the team's lock);
-  // MPI_Finalize on destruction.
+  // MPI_Init_thread (MPI_THREAD_SERIALIZED: on rank 0 only the claims' server calls MPI during
+  // a sweep, elsewhere every call goes through the team's lock); MPI_Finalize on destruction.
   mpi_team(int& argc, char**& argv);
   ~mpi_team() override;
   mpi_team(const mpi_team&) = delete;
@@ -33,12 +36,13 @@ class mpi_team final : public process_team {
   [[noreturn]] static void abort(int status);
 
  private:
-  struct window;
+  void serve_claims();  // rank 0, during a sweep: until every other rank said it is done
   int rank_ = 0;
   int size_ = 1;
   std::int64_t n_ = 0;
-  std::mutex guard_;
-  std::unique_ptr<window> counter_;
+  std::atomic<std::int64_t> next_{0};  // rank 0: the next unclaimed item
+  std::thread server_;                 // rank 0, during a sweep
+  std::mutex guard_;                   // the other ranks' MPI calls
 };
 
 }  // namespace chatter
