@@ -7,30 +7,6 @@
 
 namespace chatter {
 
-void put(wire_writer& w, const proven_return& x) {
-  put(w, x.status);
-  put(w, x.proven);
-  put(w, x.R);
-  put(w, x.tau_inf);
-  put(w, x.period);
-  put(w, x.impacts);
-  put(w, x.digits);
-  put(w, x.runs);
-  put(w, x.reason);
-}
-
-void get(wire_reader& r, proven_return& x) {
-  get(r, x.status);
-  get(r, x.proven);
-  get(r, x.R);
-  get(r, x.tau_inf);
-  get(r, x.period);
-  get(r, x.impacts);
-  get(r, x.digits);
-  get(r, x.runs);
-  get(r, x.reason);
-}
-
 ball decimal_parameter::enclose() const {
   const ball a = ball::from_decimal(first);
   if (count <= 1 || index == 0) return a;

@@ -5,22 +5,6 @@
 
 namespace chatter {
 
-void put(wire_writer& w, const proven_threshold& x) {
-  put(w, x.below);
-  put(w, x.above);
-  put(w, x.proven);
-  put(w, x.digits);
-  put(w, x.evaluations);
-}
-
-void get(wire_reader& r, proven_threshold& x) {
-  get(r, x.below);
-  get(r, x.above);
-  get(r, x.proven);
-  get(r, x.digits);
-  get(r, x.evaluations);
-}
-
 proven_threshold proven_kappa_hat(const decimal_parameter& r, int target_digits, int max_digits) {
   const int bits = static_cast<int>(std::ceil(target_digits * 3.3219280948873623)) + 4;
   int digits = std::min(max_digits, target_digits + 20);

@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include "chatter/analysis/proven_return_number.hpp"
+#include "chatter/analysis/return_number.hpp"
+
 namespace chatter {
 namespace {
 
@@ -66,6 +69,35 @@ TEST(Wire, TextsMessagesAndVectors) {
   EXPECT_EQ(round_trip(message), back);  // the same text is kept once
   const std::vector<double> v{1.5, -2, 3e300};
   EXPECT_EQ(round_trip(v), v);
+}
+
+TEST(Wire, ResultStructsTravelMemberByMember) {
+  return_number_result<quad> x{quad(1.4), {}, {}, true, 350};
+  x.low = {return_status::returned, 43, quad(15.5) / 3, 15, 254, nullptr};
+  x.high = {return_status::undecided, -1, quad(0), 0, 12, "a comparison of overlapping balls"};
+  const return_number_result<quad> y = round_trip(x);
+  EXPECT_EQ(y.kappa, x.kappa);
+  EXPECT_EQ(y.low.R, 43);
+  EXPECT_EQ(y.low.tau_inf, x.low.tau_inf);
+  EXPECT_EQ(y.low.reason, nullptr);
+  EXPECT_STREQ(y.high.reason, "a comparison of overlapping balls");
+  EXPECT_EQ(y.high.status, return_status::undecided);
+  EXPECT_TRUE(y.converged);
+  EXPECT_EQ(y.agreed, 350);
+
+  const precision_scope<ball> scope(40);
+  proven_return p;
+  p.status = return_status::returned;
+  p.proven = true;
+  p.R = 43;
+  p.tau_inf = ball::from_decimal("15.357444607829237389703") / 1;
+  p.digits = 56;
+  p.reason = "none, with a comma";
+  const proven_return q = round_trip(p);
+  EXPECT_TRUE(arb_equal(q.tau_inf.get(), p.tau_inf.get()));
+  EXPECT_EQ(q.reason, p.reason);
+  EXPECT_EQ(q.digits, 56);
+  EXPECT_TRUE(q.proven);
 }
 
 TEST(Wire, AMessageCutShortIsAnError) {

@@ -8,6 +8,7 @@
 // w* = 2 r n / (1 + r) (about 0.9 n at r = 0.8), so w0_max = 5 reaches the five
 // integer-flight stripes of the paper's figures, where w0 = 1 would find only n = 1.
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "chatter/accumulation.hpp"
@@ -77,18 +78,9 @@ void brute_force_trajectory(const brute_force_settings<Real>& s, std::int64_t k,
 }
 
 template <real_number Real>
-void put(wire_writer& w, const diagram_point<Real>& p) {
-  put(w, p.flight_time);
-  put(w, p.phase);
-  put(w, p.w);
-  put(w, p.what);
-}
-template <real_number Real>
-void get(wire_reader& r, diagram_point<Real>& p) {
-  get(r, p.flight_time);
-  get(r, p.phase);
-  get(r, p.w);
-  get(r, p.what);
+constexpr auto wire_members(const diagram_point<Real>*) {
+  using T = diagram_point<Real>;
+  return std::tuple{&T::flight_time, &T::phase, &T::w, &T::what};
 }
 
 // Runs on the workers' threads and processes, one kappa an item (the same diagram for any count

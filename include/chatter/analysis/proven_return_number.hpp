@@ -17,10 +17,13 @@
 // impacts need, with a margin (a no-return must go all the way).
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "chatter/analysis/return_number.hpp"
 #include "chatter/ball.hpp"
+#include "chatter/sweep/shared_sweep.hpp"
+#include "chatter/sweep/wire.hpp"
 
 namespace chatter {
 
@@ -51,8 +54,11 @@ struct proven_return {
   std::string reason;        // undecided: the decision that was not settled, and where
 };
 
-void put(wire_writer& w, const proven_return& x);
-void get(wire_reader& r, proven_return& x);
+constexpr auto wire_members(const proven_return*) {
+  using T = proven_return;
+  return std::tuple{&T::status,  &T::proven, &T::R,    &T::tau_inf, &T::period,
+                    &T::impacts, &T::digits, &T::runs, &T::reason};
+}
 
 // One run at `digits` decimal digits (on this thread).
 proven_return proven_return_number_at(const decimal_parameter& kappa, const decimal_parameter& r,

@@ -7,6 +7,7 @@
 // the working precision) resumes from its last proven bracket with twice the digits, up to a
 // ceiling.
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "chatter/analysis/proven_return_number.hpp"
@@ -26,8 +27,10 @@ struct proven_threshold {
   int evaluations = 0;
 };
 
-void put(wire_writer& w, const proven_threshold& x);
-void get(wire_reader& r, proven_threshold& x);
+constexpr auto wire_members(const proven_threshold*) {
+  using T = proven_threshold;
+  return std::tuple{&T::below, &T::above, &T::proven, &T::digits, &T::evaluations};
+}
 
 // A bracket of relative width 10^-target_digits (about), climbing from target_digits + 20
 // working digits to at most max_digits.

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <functional>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "chatter/accumulation.hpp"
@@ -126,38 +127,14 @@ struct return_number_result {
 
 // Over the wire between the processes of a sweep (sweep/wire.hpp).
 template <real_number Real>
-void put(wire_writer& w, const detachment_return<Real>& x) {
-  put(w, x.status);
-  put(w, x.R);
-  put(w, x.tau_inf);
-  put(w, x.period);
-  put(w, x.impacts);
-  put(w, x.reason);
-}
-template <real_number Real>
-void get(wire_reader& r, detachment_return<Real>& x) {
-  get(r, x.status);
-  get(r, x.R);
-  get(r, x.tau_inf);
-  get(r, x.period);
-  get(r, x.impacts);
-  get(r, x.reason);
+constexpr auto wire_members(const detachment_return<Real>*) {
+  using T = detachment_return<Real>;
+  return std::tuple{&T::status, &T::R, &T::tau_inf, &T::period, &T::impacts, &T::reason};
 }
 template <real_number Low>
-void put(wire_writer& w, const return_number_result<Low>& x) {
-  put(w, x.kappa);
-  put(w, x.low);
-  put(w, x.high);
-  put(w, x.converged);
-  put(w, x.agreed);
-}
-template <real_number Low>
-void get(wire_reader& r, return_number_result<Low>& x) {
-  get(r, x.kappa);
-  get(r, x.low);
-  get(r, x.high);
-  get(r, x.converged);
-  get(r, x.agreed);
+constexpr auto wire_members(const return_number_result<Low>*) {
+  using T = return_number_result<Low>;
+  return std::tuple{&T::kappa, &T::low, &T::high, &T::converged, &T::agreed};
 }
 
 // The agreement tolerance of a Low orbit against a more precise one: sqrt(epsilon), half the

@@ -28,6 +28,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "chatter/analysis/chattering_region.hpp"
@@ -100,18 +101,9 @@ struct threshold_bracket {
 };
 
 template <real_number Real>
-void put(wire_writer& w, const threshold_bracket<Real>& x) {
-  put(w, x.below);
-  put(w, x.above);
-  put(w, x.evaluations);
-  put(w, x.reason);
-}
-template <real_number Real>
-void get(wire_reader& r, threshold_bracket<Real>& x) {
-  get(r, x.below);
-  get(r, x.above);
-  get(r, x.evaluations);
-  get(r, x.reason);
+constexpr auto wire_members(const threshold_bracket<Real>*) {
+  using T = threshold_bracket<Real>;
+  return std::tuple{&T::below, &T::above, &T::evaluations, &T::reason};
 }
 
 // Smallest kappa (> 1) at which the scan looks for the first change of side, and its step:

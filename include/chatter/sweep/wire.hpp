@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -55,11 +56,29 @@ class wire_reader {
   std::string_view rest_;
 };
 
-// Values without pointers: their bytes.
+// A struct travels member by member: wire_members(const T*), found by argument-dependent lookup
+// beside the struct, returns a tuple of its members' pointers, and put and get follow from that
+// one list.
 template <class T>
-requires(std::is_trivially_copyable_v<T> && !std::is_pointer_v<T>) void put(wire_writer& w, const T& x) { w.raw(x); }
+concept wire_struct = requires(const T* p) {
+  wire_members(p);
+};
+
+template <wire_struct T>
+void put(wire_writer& w, const T& x);
+template <wire_struct T>
+void get(wire_reader& r, T& x);
+
+// Other values without pointers: their bytes.
 template <class T>
-requires(std::is_trivially_copyable_v<T> && !std::is_pointer_v<T>) void get(wire_reader& r, T& x) { r.raw(x); }
+requires(std::is_trivially_copyable_v<T> && !std::is_pointer_v<T> && !wire_struct<T>) void put(wire_writer& w,
+                                                                                               const T& x) {
+  w.raw(x);
+}
+template <class T>
+requires(std::is_trivially_copyable_v<T> && !std::is_pointer_v<T> && !wire_struct<T>) void get(wire_reader& r, T& x) {
+  r.raw(x);
+}
 
 inline void put(wire_writer& w, const std::string& s) { w.text(s); }
 inline void get(wire_reader& r, std::string& s) { s = r.text(); }
@@ -93,6 +112,15 @@ void get(wire_reader& r, std::vector<T>& v) {
   r.raw(n);
   v.resize(n);
   for (T& x : v) get(r, x);
+}
+
+template <wire_struct T>
+void put(wire_writer& w, const T& x) {
+  std::apply([&](auto... member) { (put(w, x.*member), ...); }, wire_members(&x));
+}
+template <wire_struct T>
+void get(wire_reader& r, T& x) {
+  std::apply([&](auto... member) { (get(r, x.*member), ...); }, wire_members(static_cast<const T*>(&x)));
 }
 
 }  // namespace chatter
