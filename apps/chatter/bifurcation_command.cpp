@@ -94,7 +94,7 @@ void run_bifurcation(const bifurcation_options& o, std::ostream& out) {
                       {"precision", o.precision},
                       {"seed", std::to_string(s.seed)},
                       {"event_codes", "0 flight, 1 grazing, 2 stick, 3 rest, 4 escape, 5 accumulation, 6 stuck"}};
-      write_hdf5(file->temporary_path(), h);
+      if (!file->discarded()) write_hdf5(file->temporary_path(), h);
       file->commit();
       file.reset();
     }

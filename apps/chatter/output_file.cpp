@@ -48,6 +48,7 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   const fs::file_status status = fs::status(path_, ec);
   if (fs::is_directory(status)) throw error("'" + path_ + "' is a directory, not a file");
   if (!writes_output()) {  // another rank of a team: rank 0 writes the file
+    discarded_ = true;
     direct_ = true;
     target_ = temporary_ = "/dev/null";
     out_.open(temporary_);
@@ -125,7 +126,7 @@ std::unique_ptr<output_file> open_output(const std::string& path) {
 std::unique_ptr<output_file> open_figure(const std::string& path) { return open_output(path); }
 
 void save_figure(const plot::figure& f, output_file& file) {
-  f.save(file.temporary_path());
+  if (!file.discarded()) f.save(file.temporary_path());
   file.commit();
 }
 

@@ -32,6 +32,9 @@ class output_file {
   const std::string& temporary_path() const { return temporary_; }
   // Complete: closed and checked; put in place with the run's other outputs by publish_outputs().
   void commit();
+  // Another rank of a team writes nowhere: rank 0 writes the file (its stream() is /dev/null, and
+  // writers that open the file themselves skip it).
+  bool discarded() const { return discarded_; }
 
  private:
   std::string path_;                              // as given, for messages
@@ -41,6 +44,7 @@ class output_file {
   std::unique_ptr<interrupt_cleanup> on_signal_;  // removes the temporary if a signal stops the run
   std::ofstream out_;
   bool committed_ = false;
+  bool discarded_ = false;
 };
 
 // The output file for an option, or none if the option was not given.

@@ -55,10 +55,13 @@ bash "$examples/join_parts.sh" "$tmp/parts" 4 >/dev/null 2>&1 && fail "join_part
 on_ranks 2 return-number --kappa 1.3:1.5:12 --r 0.8 --out "$tmp/ranks.csv" 2>"$tmp/err"
 cmp -s "$tmp/alone.csv" "$tmp/ranks.csv" && pass || fail "return-number --out on ranks"
 [ "$(grep -c '^return-number:' "$tmp/err")" -eq 1 ] && pass || fail "the summary line once: $(cat "$tmp/err")"
-on_ranks 2 bifurcation --kappa 0.5:2:8 --r 0.8 --transient 100 --record 3 --ics 2 --out "$tmp/d.h5" >/dev/null
-"$chatter" bifurcation --kappa 0.5:2:8 --r 0.8 --transient 100 --record 3 --ics 2 --out "$tmp/e.h5" >/dev/null
-[ "$(head -c 4 "$tmp/d.h5" | od -An -c | tr -d ' ')" = "211HDF" ] && [ "$(ls "$tmp" | grep -c '\.h5')" -eq 2 ] && pass ||
-  fail "bifurcation HDF5 on ranks"
+on_ranks 2 bifurcation --kappa 0.5:2:8 --r 0.8 --transient 100 --record 3 --ics 2 --out "$tmp/d.h5" >/dev/null &&
+  [ "$(head -c 4 "$tmp/d.h5" | od -An -c | tr -d ' ')" = "211HDF" ] && pass || fail "bifurcation HDF5 on ranks"
+on_ranks 2 bifurcation --kappa 0.5:2:8 --r 0.8 --transient 100 --record 3 --ics 2 --plot "$tmp/d.png" >/dev/null &&
+  [ "$(head -c 4 "$tmp/d.png" | od -An -c | tr -d ' ')" = "211PNG" ] && pass || fail "bifurcation figure on ranks"
+on_ranks 2 threshold --r 0.6:0.9:4 --plot "$tmp/t.svg" >/dev/null && grep -q "<svg" "$tmp/t.svg" && pass ||
+  fail "threshold figure on ranks"
+[ "$(ls "$tmp" | grep -c '\.part[0-9]')" -eq 0 ] && pass || fail "temporaries left: $(ls "$tmp")"
 
 # expect_error on ranks: one error line from rank 0, exit 2, nothing on stdout.
 expect_ranks_error() {
