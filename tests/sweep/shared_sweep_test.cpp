@@ -22,7 +22,11 @@ namespace {
 
 // What the processes of a fake team share.
 struct hub {
-  explicit hub(int n) : size(n), sync(n), parts(static_cast<std::size_t>(n)), failures(static_cast<std::size_t>(n)) {}
+  explicit hub(int processes)
+      : size(processes),
+        sync(processes),
+        parts(static_cast<std::size_t>(processes)),
+        failures(static_cast<std::size_t>(processes)) {}
   int size;
   std::barrier<> sync;
   std::atomic<std::int64_t> counter{0};
