@@ -14,6 +14,7 @@
 namespace chatter::cli {
 namespace {
 
+#ifdef CHATTER_WITH_MPI
 // Where the other ranks' standard output and error go.
 class null_buffer : public std::streambuf {
  protected:
@@ -21,10 +22,12 @@ class null_buffer : public std::streambuf {
   std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
 };
 
+// The standard error of a rank other than 0, kept for its own internal failure.
 std::streambuf*& real_error_stream() {
   static std::streambuf* buffer = nullptr;
   return buffer;
 }
+#endif
 
 std::unique_ptr<process_team>& team() {
   static std::unique_ptr<process_team> t;
