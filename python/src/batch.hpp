@@ -35,6 +35,22 @@ batch<Real> read_batch(const std::vector<std::pair<std::string_view, py::handle>
 // The name of element i of an argument in messages: "w" for a scalar, "w[3]" (flat index) else.
 std::string element_name(std::string_view name, bool scalar, std::size_t i);
 
+// The states of a batch whose arguments are tau (values[0]) and w (values[1]): every tau finite,
+// every w finite and >= 0; "tau[i]: 'nan' is not ..." or "w[i] 'x': w must be >= 0" otherwise.
+// A message is formed only for a bad state: forming one costs more than a step of the map.
+template <real_number Real>
+void check_states(const batch<Real>& b) {
+  const std::vector<Real>& taus = b.values[0];
+  const std::vector<Real>& ws = b.values[1];
+  const auto valid_w = [](const Real& v) { return is_finite(v) && !(v < Real(0)); };
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!is_finite(taus[i])) parse_option<Real>(element_name("tau", b.scalar, i), format_real(taus[i]));
+    if (!valid_w(ws[i])) {
+      check_argument<Real>(element_name("w", b.scalar, i), value_text(ws[i]), ws[i], valid_w, velocity_rule);
+    }
+  }
+}
+
 // A result column: shape `shape` (none: a scalar) of float64 or of mpmath.mpf.
 template <real_number Real>
 py::object real_column(const std::vector<Real>& values, const std::vector<py::ssize_t>& shape, bool scalar);

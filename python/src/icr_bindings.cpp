@@ -35,12 +35,7 @@ void test_states(region_columns& out, const chattering_region_border<Real>& icr,
   batch<Real> b = read_batch<Real>({{"tau", tau}, {"w", w}});
   const std::vector<Real>& taus = b.values[0];
   const std::vector<Real>& ws = b.values[1];
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    if (!is_finite(taus[i])) parse_option<Real>(element_name("tau", b.scalar, i), format_real(taus[i]));
-    check_argument<Real>(
-        element_name("w", b.scalar, i), value_text(ws[i]), ws[i],
-        [](const Real& v) { return is_finite(v) && !(v < Real(0)); }, velocity_rule);
-  }
+  check_states(b);
   std::vector<bool> border(b.size()), dynamic(b.size());
   std::vector<std::int64_t> entry(b.size());
   {

@@ -37,14 +37,7 @@ class typed_map {
     const std::size_t n = b.size();
     const std::vector<Real>& taus = b.values[0];
     const std::vector<Real>& ws = b.values[1];
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!is_finite(taus[i])) parse_option<Real>(element_name("tau", b.scalar, i), format_real(taus[i]));
-      // The message's name and text only for a bad velocity: forming them costs more than the step.
-      const auto valid = [](const Real& v) { return is_finite(v) && !(v < Real(0)); };
-      if (!valid(ws[i])) {
-        check_argument<Real>(element_name("w", b.scalar, i), value_text(ws[i]), ws[i], valid, velocity_rule);
-      }
-    }
+    check_states(b);
     const std::vector<py::ssize_t> shape = b.scalar ? std::vector<py::ssize_t>{1} : b.shape;
     real_rows<Real> tau_out(shape), w_out(shape), time_out(shape);
     auto events = std::make_shared<std::vector<event>>(n);

@@ -71,28 +71,38 @@ class thread_team final : public process_team {
   int rank_;
 };
 
+// body(team, p) on each of `processes` fake processes, each a thread, until all have returned.
+template <class Body>
+void for_each_process(int processes, Body body) {
+  hub h(processes);
+  std::vector<std::thread> ranks;
+  ranks.reserve(static_cast<std::size_t>(processes));
+  for (int p = 0; p < processes; ++p) {
+    ranks.emplace_back([&, p] {
+      thread_team team(h, p);
+      body(team, p);
+    });
+  }
+  for (std::thread& t : ranks) t.join();
+}
+
+constexpr auto no_progress = [](std::int64_t, std::int64_t) {};
+
 // f(i, p) on `processes` fake processes of `threads` threads each; every process's results.
 template <class F>
 std::vector<std::vector<double>> on_team(int processes, unsigned threads, std::int64_t n, F f,
                                          std::vector<std::int64_t>* computed_by = nullptr) {
-  hub h(processes);
   std::vector<std::vector<double>> results(static_cast<std::size_t>(processes));
-  std::vector<std::thread> ranks;
-  ranks.reserve(static_cast<std::size_t>(processes));
   std::vector<std::atomic<std::int64_t>> owner(static_cast<std::size_t>(n));
-  for (int p = 0; p < processes; ++p) {
-    ranks.emplace_back([&, p] {
-      thread_team team(h, p);
-      results[static_cast<std::size_t>(p)] = shared_results<double>(
-          n, sweep_workers(threads, &team),
-          [&](std::int64_t i) {
-            owner[static_cast<std::size_t>(i)].store(p);
-            return f(i, p);
-          },
-          [](std::int64_t, std::int64_t) {});
-    });
-  }
-  for (std::thread& t : ranks) t.join();
+  for_each_process(processes, [&](thread_team& team, int p) {
+    results[static_cast<std::size_t>(p)] = shared_results<double>(
+        n, sweep_workers(threads, &team),
+        [&](std::int64_t i) {
+          owner[static_cast<std::size_t>(i)].store(p);
+          return f(i, p);
+        },
+        no_progress);
+  });
   if (computed_by) {
     for (auto& o : owner) computed_by->push_back(o.load());
   }
@@ -102,7 +112,7 @@ std::vector<std::vector<double>> on_team(int processes, unsigned threads, std::i
 TEST(SharedSweep, EveryProcessHoldsTheResultsOfARunAlone) {
   const auto f = [](std::int64_t i, int) { return std::sin(static_cast<double>(i)) / 3; };
   const std::vector<double> alone = shared_results<double>(
-      500, sweep_workers(2U), [&](std::int64_t i) { return f(i, 0); }, [](std::int64_t, std::int64_t) {});
+      500, sweep_workers(2U), [&](std::int64_t i) { return f(i, 0); }, no_progress);
   std::vector<std::int64_t> owner;
   const auto slow = [&](std::int64_t i, int p) {
     std::this_thread::sleep_for(std::chrono::microseconds(50));  // long enough for every process to start
@@ -129,29 +139,22 @@ TEST(SharedSweep, ASlowerProcessDrawsFewerItems) {
 }
 
 TEST(SharedSweep, AFailingItemFailsEveryProcessWithTheLowestIndex) {
-  hub h(2);
   std::vector<std::string> messages(2);
   std::vector<std::int64_t> indices(2, -1);
-  std::vector<std::thread> ranks;
-  ranks.reserve(2);
-  for (int p = 0; p < 2; ++p) {
-    ranks.emplace_back([&, p] {
-      thread_team team(h, p);
-      try {
-        shared_results<double>(
-            100, sweep_workers(1U, &team),
-            [](std::int64_t i) -> double {
-              if (i == 37 || i == 61) throw error("item " + std::to_string(i) + " is bad");
-              return 0;
-            },
-            [](std::int64_t, std::int64_t) {});
-      } catch (const item_error& e) {
-        messages[static_cast<std::size_t>(p)] = e.what();
-        indices[static_cast<std::size_t>(p)] = e.index();
-      }
-    });
-  }
-  for (std::thread& t : ranks) t.join();
+  for_each_process(2, [&](thread_team& team, int p) {
+    try {
+      shared_results<double>(
+          100, sweep_workers(1U, &team),
+          [](std::int64_t i) -> double {
+            if (i == 37 || i == 61) throw error("item " + std::to_string(i) + " is bad");
+            return 0;
+          },
+          no_progress);
+    } catch (const item_error& e) {
+      messages[static_cast<std::size_t>(p)] = e.what();
+      indices[static_cast<std::size_t>(p)] = e.index();
+    }
+  });
   // Both saw a failure, the same one; which of 37 and 61 it is depends on who ran past 37 first,
   // but the two processes agree.
   EXPECT_EQ(messages[0], messages[1]);
@@ -161,25 +164,17 @@ TEST(SharedSweep, AFailingItemFailsEveryProcessWithTheLowestIndex) {
 }
 
 TEST(SharedSweep, AnInternalFailureIsNotABrokenContract) {
-  hub h(2);
   std::vector<int> internal(2, 0);
-  std::vector<std::thread> ranks;
-  ranks.reserve(2);
-  for (int p = 0; p < 2; ++p) {
-    ranks.emplace_back([&, p] {
-      thread_team team(h, p);
-      try {
-        shared_results<double>(
-            10, sweep_workers(1U, &team),
-            [](std::int64_t i) -> double { throw std::logic_error("bug " + std::to_string(i)); },
-            [](std::int64_t, std::int64_t) {});
-      } catch (const error&) {
-      } catch (const std::runtime_error& e) {
-        internal[static_cast<std::size_t>(p)] = std::string(e.what()).rfind("bug ", 0) == 0 ? 1 : 0;
-      }
-    });
-  }
-  for (std::thread& t : ranks) t.join();
+  for_each_process(2, [&](thread_team& team, int p) {
+    try {
+      shared_results<double>(
+          10, sweep_workers(1U, &team),
+          [](std::int64_t i) -> double { throw std::logic_error("bug " + std::to_string(i)); }, no_progress);
+    } catch (const error&) {
+    } catch (const std::runtime_error& e) {
+      internal[static_cast<std::size_t>(p)] = std::string(e.what()).rfind("bug ", 0) == 0 ? 1 : 0;
+    }
+  });
   EXPECT_EQ(internal, std::vector<int>({1, 1}));
 }
 
