@@ -67,6 +67,7 @@ add_library(chatter
   src/analysis/proven_return_number.cpp
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
+  src/analysis/return_map.cpp
   src/io/argument_text.cpp
   src/io/curve_text.cpp
   src/io/decimal_text.cpp
@@ -94,13 +95,13 @@ if(CHATTER_BUILD_APPS OR CHATTER_BUILD_TESTS)
   # HDF5 output of large diagrams (Debian: libhdf5-dev); only the CLI and its tests link it.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-  add_library(chatter_hdf5 src/io/diagram_hdf5.cpp)
+  add_library(chatter_hdf5 src/io/diagram_hdf5.cpp src/io/return_map_hdf5.cpp)
   add_library(chatter::hdf5 ALIAS chatter_hdf5)
   set_target_properties(chatter_hdf5 PROPERTIES EXPORT_NAME hdf5)
   target_link_libraries(chatter_hdf5 PUBLIC chatter::chatter PRIVATE PkgConfig::HDF5 $<BUILD_INTERFACE:chatter_warnings>)
   # Installed as the component hdf5: find_package(chatter COMPONENTS hdf5) gives chatter::hdf5.
   install(TARGETS chatter_hdf5 EXPORT chatterHdf5Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(FILES include/chatter/io/diagram_hdf5.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chatter/io)
+  install(FILES include/chatter/io/diagram_hdf5.hpp include/chatter/io/return_map_hdf5.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chatter/io)
   install(EXPORT chatterHdf5Targets NAMESPACE chatter:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
   # The CLI's sweeps across MPI ranks (Debian: libopenmpi-dev, openmpi-bin); without MPI the CLI
   # runs as one process.
@@ -150,8 +151,9 @@ endif()
 # Install and export, so that find_package(chatter) works for consumers.
 include(CMakePackageConfigHelpers)
 install(TARGETS chatter chatter_sanitizers EXPORT chatterTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The library's headers; diagram_hdf5.hpp comes with its library, the component hdf5 (above).
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN diagram_hdf5.hpp EXCLUDE)
+# The library's headers; the HDF5 formats' come with their library, the component hdf5 (above).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN diagram_hdf5.hpp EXCLUDE
+        PATTERN return_map_hdf5.hpp EXCLUDE)
 install(FILES cmake/FindArb.cmake cmake/FindMPFR.cmake cmake/FindQuadmath.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
 install(EXPORT chatterTargets NAMESPACE chatter:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chatter)
 configure_package_config_file(cmake/chatterConfig.cmake.in ${PROJECT_BINARY_DIR}/chatterConfig.cmake

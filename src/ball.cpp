@@ -264,6 +264,16 @@ ball end_point(const ball& x, void (*end)(arf_t, const arb_t, slong)) {
 ball lower_bound(const ball& x) { return end_point(x, arb_get_lbound_arf); }
 ball upper_bound(const ball& x) { return end_point(x, arb_get_ubound_arf); }
 
+double lower_double(const ball& x) {
+  const ball end = lower_bound(x);
+  return arf_get_d(arb_midref(end.get()), ARF_RND_FLOOR);
+}
+
+double upper_double(const ball& x) {
+  const ball end = upper_bound(x);
+  return arf_get_d(arb_midref(end.get()), ARF_RND_CEIL);
+}
+
 ball radius(const ball& x) {
   ball out;
   arb_get_rad_arb(out.get(), x.get());

@@ -25,7 +25,7 @@ chatter_test(plot chatter::plot)
 # The command-line contract, one ctest case per class (tests/cli/NAME_test.sh is cli.NAME).
 foreach(name bad_input options outputs limits progress write_error interrupt version
              map orbit simulate bifurcation periodic figures lambda curves icr return_number proven help
-             divergence classify accumulations run_manifest)
+             divergence classify accumulations run_manifest return_map)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}_test.sh $<TARGET_FILE:chatter_cli>)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endforeach()

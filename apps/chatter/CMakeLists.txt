@@ -24,6 +24,7 @@ add_executable(chatter_cli
   map_command.cpp
   orbit_command.cpp
   periodic_command.cpp
+  return_map_command.cpp
   return_number_command.cpp
   threshold_command.cpp
   output_file.cpp

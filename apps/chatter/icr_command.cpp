@@ -8,6 +8,7 @@
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/chattering_region_border.hpp"
+#include "chatter/io/curve_text.hpp"
 #include "chatter/plot/figure.hpp"
 #include "options.hpp"
 #include "output_file.hpp"
@@ -61,8 +62,7 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
     const parameters<Real> p = parse_parameters<Real>(o.kappa, o.r);
     if (!(p.kappa() > Real(1)))
       throw error("--kappa '" + o.kappa + "': the region needs a detachment phase, kappa > 1");
-    const double w_max = parse_option<double>("--w-max", o.w_max);
-    if (!(w_max > 0)) throw error("--w-max '" + o.w_max + "': must be > 0");
+    const double w_max = parse_checked<double>("--w-max", o.w_max, is_positive, positive_rule);
     const auto [nx, ny] = parse_cells(o.grid);
     std::unique_ptr<output_file> figure_file = open_figure(o.plot);
     std::vector<impact_state<Real>> states;
@@ -70,11 +70,8 @@ void run_icr(const icr_options& o, std::istream& in, std::ostream& out) {
     const impact_map<Real> map(p);
     const auto icr = find_chattering_region(map, o.levels);
     if (!icr) {
-      throw error(
-          fmt::format("--kappa '{}': the invariant manifold from (tau_D, 0) does not come back to w = 0 within {} "
-                      "levels, so there is no invariant chattering region (it exists for kappa >= kappa_hat; "
-                      "chatter threshold gives kappa_hat)",
-                      o.kappa, o.levels > 0 ? o.levels : chattering_region_levels(map, Real(1) / 1000)));
+      throw error(no_chattering_region_text(argument_style::option, o.kappa,
+                                            o.levels > 0 ? o.levels : chattering_region_levels(map, Real(1) / 1000)));
     }
     const double tau_c = static_cast<double>(icr->tau_c);
     const zeno_map<Real> exact(map, zeno_policy::resolve);  // the region is that of the exact motion

@@ -23,6 +23,7 @@
 #include "orbit_command.hpp"
 #include "output_file.hpp"
 #include "periodic_command.hpp"
+#include "return_map_command.hpp"
 #include "return_number_command.hpp"
 #include "run_team.hpp"
 #include "simulate_command.hpp"
@@ -138,16 +139,17 @@ int run_cli(int argc, char** argv) {
   threshold_options threshold;
   CLI::App* threshold_app = app.add_subcommand("threshold", "The threshold kappa_hat(r) and its curve");
   setup_threshold(*threshold_app, threshold);
+  return_map_options return_map;
+  setup_return_map(
+      *app.add_subcommand("return-map", "Proven return numbers R(kappa, r) over a grid, above kappa_hat(r)"),
+      return_map);
 
   install_interrupt_cleanup();
   set_invocation(argc, argv);
   try {
     reject_unknown_subcommand(app, argc, argv);
     app.parse(argc, argv);
-    for (const CLI::App* sub : app.get_subcommands()) {
-      const std::string name = sub->get_name();
-      if (name != "bifurcation" && name != "return-number" && name != "threshold") require_alone(name);
-    }
+    for (const CLI::App* sub : app.get_subcommands()) require_shared_or_alone(sub->get_name());
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
@@ -162,6 +164,7 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("icr")) run_icr(icr, std::cin, std::cout);
     if (app.got_subcommand("return-number")) run_return_number(return_number, std::cout, *return_number_app);
     if (app.got_subcommand("threshold")) run_threshold(threshold, std::cout, *threshold_app);
+    if (app.got_subcommand("return-map")) run_return_map(return_map, std::cout);
     // Output that did not reach its file is a failed run, not a silent success.
     std::cout.flush();
     if (!std::cout) throw chatter::error(std::string("writing standard output failed: ") + std::strerror(errno));

@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include <fmt/format.h>
+
 namespace chatter::cli {
 
 namespace {
@@ -152,11 +154,15 @@ CLI::Option* add_figure(CLI::App& app, std::string& value, const std::string& he
   return app.add_option("--plot", value, help)->check(CLI::Validator(figure_rule, "FILE.png|FILE.svg"));
 }
 
-CLI::Option* add_max_digits(CLI::App& app, int& value) {
+CLI::Option* add_max_digits(CLI::App& app, int& value, const std::string& when) {
   return add_count(app, "--max-digits", value, min_ladder_digits, max_ladder_digits,
-                   "With --precision auto: the most decimal digits the ladder tries (" +
-                       std::to_string(min_ladder_digits) + " to " + std::to_string(max_ladder_digits) + ")")
+                   when + ": the most decimal digits the ladder tries (" + std::to_string(min_ladder_digits) + " to " +
+                       std::to_string(max_ladder_digits) + ")")
       ->capture_default_str();
+}
+
+std::string r_point_error(const std::string& text, std::int64_t points, double r, const std::string& why) {
+  return points == 1 ? fmt::format("--r '{}': {}", text, why) : fmt::format("--r '{}' at r = {}: {}", text, r, why);
 }
 
 void reject_if_given(const CLI::App& app, const std::string& option, bool unused, const std::string& why) {

@@ -16,6 +16,7 @@
 #include "chatter/io/decimal_text.hpp"
 #include "chatter/io/grid_text.hpp"
 #include "chatter/io/precision_text.hpp"
+#include "chatter/sweep/parallel.hpp"
 
 namespace chatter::cli {
 
@@ -24,6 +25,7 @@ namespace chatter::cli {
 // Work a single run may be asked for, checked before it starts (and stated in --help).
 inline constexpr std::int64_t max_grid_points = 1000000000;  // points of A:B:N
 inline constexpr double max_impacts_total = 1e11;            // impacts of a sweep, about an hour
+inline constexpr double max_proven_impacts = 1e8;            // on balls an impact costs 40 us to 2 ms
 
 // ---------------------------------------------------------------- declaring options
 
@@ -88,8 +90,8 @@ CLI::Option* add_output(CLI::App& app, const std::string& name, std::string& val
 CLI::Option* add_figure(CLI::App& app, std::string& value, const std::string& help);
 std::string figure_rule(const std::string& path);  // empty if the name is a figure's
 
-// --max-digits of the ladder of --precision auto.
-CLI::Option* add_max_digits(CLI::App& app, int& value);
+// --max-digits of the ladder of --precision auto (`when`: where the ladder is climbed).
+CLI::Option* add_max_digits(CLI::App& app, int& value, const std::string& when = "With --precision auto");
 
 // An option the chosen mode does not use is an error that says why, never ignored in silence.
 void reject_if_given(const CLI::App& app, const std::string& option, bool unused, const std::string& why);
@@ -125,6 +127,18 @@ linear_grid<Real> parse_value_or_grid(std::string_view option, const std::string
 
 // For --precision auto: the same forms as decimal texts, parse_decimal_values and its rules:
 // io/decimal_text.hpp.
+
+// A sweep over the points of --r TEXT (`points` of them) failing at one, as the error of --r:
+// "--r 'TEXT': why" for one value, "--r 'TEXT' at r = X: why" in a grid (X = r_at(index)).
+std::string r_point_error(const std::string& text, std::int64_t points, double r, const std::string& why);
+template <class RAt, class Sweep>
+auto naming_r(const std::string& text, std::int64_t points, RAt&& r_at, Sweep&& sweep) {
+  try {
+    return sweep();
+  } catch (const item_error& e) {
+    throw error(r_point_error(text, points, r_at(e.index()), e.what()));
+  }
+}
 
 // ---------------------------------------------------------------- implementation of the templates
 

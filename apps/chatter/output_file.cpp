@@ -1,5 +1,6 @@
 #include "output_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <random>
@@ -40,6 +41,19 @@ std::string resolved(const std::string& path) {
   throw error("'" + path + "': too many levels of symbolic links");
 }
 
+// The files this run's outputs replace (absolute, normalised): each may be named once, or one
+// output would overwrite another.
+void claim(const std::string& target, const std::string& path) {
+  static std::vector<std::string> claimed;
+  std::error_code ec;
+  std::string key = fs::weakly_canonical(fs::absolute(target, ec), ec).string();
+  if (ec) key = target;
+  if (std::find(claimed.begin(), claimed.end(), key) != claimed.end()) {
+    throw error("'" + path + "': named for two outputs of this run; each needs a file of its own");
+  }
+  claimed.push_back(key);
+}
+
 }  // namespace
 
 output_file::output_file(std::string path) : path_(std::move(path)) {
@@ -56,6 +70,7 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   }
   direct_ = fs::exists(status) && !fs::is_regular_file(status);
   target_ = direct_ ? path_ : resolved(path_);
+  if (!direct_) claim(target_, path_);
   if (direct_) {
     temporary_ = target_;
   } else {

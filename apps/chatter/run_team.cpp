@@ -1,5 +1,7 @@
 #include "run_team.hpp"
 
+#include <algorithm>
+#include <array>
 #include <iostream>
 #include <memory>
 #include <streambuf>
@@ -67,10 +69,12 @@ bool writes_output() { return !team() || team()->rank() == 0; }
 
 sweep_workers sweep_workers_for(int threads_option) { return {thread_count(threads_option), run_team()}; }
 
-void require_alone(std::string_view subcommand) {
+void require_shared_or_alone(std::string_view subcommand) {
+  constexpr std::array<std::string_view, 4> shared{"bifurcation", "return-number", "threshold", "return-map"};
+  if (std::find(shared.begin(), shared.end(), subcommand) != shared.end()) return;
   if (team() && team()->size() > 1) {
     throw error(std::string(subcommand) + " runs on one process: of the subcommands, mpirun -np " +
-                std::to_string(team()->size()) + " shares only bifurcation, return-number and threshold");
+                std::to_string(team()->size()) + " shares only bifurcation, return-number, threshold and return-map");
   }
 }
 

@@ -30,8 +30,9 @@ sweep_workers sweep_workers_for(int threads_option);
 // broken contract, which every rank meets alike.
 void end_failed_run(int status, bool internal, const std::string& line);
 
-// For subcommands that do not share their work: an error when several processes run.
-void require_alone(std::string_view subcommand);
+// The sweeps share their work among the processes; for any other subcommand, an error when
+// several processes run.
+void require_shared_or_alone(std::string_view subcommand);
 
 // For a sweep of `items` `what` ("kappa values"): an error when there are more processes.
 void require_work_for_team(std::int64_t items, std::string_view what);

@@ -55,9 +55,7 @@ void setup_simulate(CLI::App& app, simulate_options& o) {
 namespace {
 
 double positive(std::string_view option, const std::string& text) {
-  const double x = parse_option<double>(option, text);
-  if (!(x > 0)) throw error(std::string(option) + " '" + text + "': must be > 0");
-  return x;
+  return parse_checked<double>(option, text, is_positive, positive_rule);
 }
 
 // The options' units as the library reads them.

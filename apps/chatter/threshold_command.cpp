@@ -46,17 +46,6 @@ void setup_threshold(CLI::App& app, threshold_options& o) {
 
 namespace {
 
-// The sweep's error at one point r of the --r grid, naming the option's text and the point.
-template <class F>
-auto naming_r(const std::string& text, std::int64_t points, F&& r_at, auto&& sweep) {
-  try {
-    return sweep();
-  } catch (const item_error& e) {
-    throw error(points == 1 ? fmt::format("--r '{}': {}", text, e.what())
-                            : fmt::format("--r '{}' at r = {}: {}", text, r_at(e.index()), e.what()));
-  }
-}
-
 template <real_number Real>
 void run_typed(const threshold_options& o, unsigned digits10, std::ostream& out) {
   const linear_grid<Real> grid =
@@ -138,7 +127,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
     const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
     const std::string below = bracket_end_text(t.below, digits), above = bracket_end_text(t.above, digits);
     const auto [prefix, shared] = common_decimal_prefix(below, above);
-    const std::string r = grid[i].count == 1 ? grid[i].first : midpoint_text(grid[i].enclose(), 17);
+    const std::string r = parameter_text(grid[i]);
     text += fmt::format("{},{},{},{},{},{},{}\n", r, prefix, shared, below, above, t.evaluations, t.proven ? 1 : 0);
     rs.push_back(grid[i].estimate());
     ks.push_back(static_cast<double>(t.below));

@@ -136,6 +136,8 @@ ball sin_minus_identity_ratio(const ball& y, const ball& sin_y);
 // Bounds and shape of a ball.
 ball lower_bound(const ball& x);  // exact points
 ball upper_bound(const ball& x);
+double lower_double(const ball& x);  // the largest double at most every point of x
+double upper_double(const ball& x);  // the smallest double at least every point
 ball radius(const ball& x);
 ball hull(const ball& a, const ball& b);       // a ball containing both
 ball widen(const ball& x, const ball& error);  // x +- |error|

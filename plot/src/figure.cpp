@@ -15,7 +15,7 @@ namespace chatter::plot {
 
 namespace {
 
-constexpr double left = 110, right = 40, top = 60, bottom = 90;
+constexpr double left = 110, right_inside = 40, right_beside = 250, top = 60, bottom = 90;
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -44,7 +44,12 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 }
 
 figure::figure(std::string title, axis x, axis y, int width, int height)
-    : title_(std::move(title)), x_(std::move(x)), y_(std::move(y)), width_(width), height_(height) {
+    : title_(std::move(title)),
+      x_(std::move(x)),
+      y_(std::move(y)),
+      width_(width),
+      height_(height),
+      right_margin_(right_inside) {
   if (!(x_.hi > x_.lo) || !(y_.hi > y_.lo)) throw error("figure: each axis needs lo < hi");
 }
 
@@ -58,8 +63,15 @@ void figure::points(const std::vector<double>& x, const std::vector<double>& y, 
   layers_.push_back({layer::kind_points, x, y, color, radius, std::move(legend)});
 }
 
+void figure::cells(const std::vector<double>& x, const std::vector<double>& y, double width, double height, rgb color,
+                   std::string legend) {
+  layers_.push_back({layer::kind_cells, x, y, color, width, std::move(legend), height});
+}
+
+void figure::legend_beside() { right_margin_ = right_beside; }
+
 void figure::density(const std::vector<double>& x, const std::vector<double>& y) {
-  raster_w_ = static_cast<int>(width_ - left - right);
+  raster_w_ = static_cast<int>(width_ - left - right_margin_);
   raster_h_ = static_cast<int>(height_ - top - bottom);
   counts_.assign(static_cast<std::size_t>(raster_w_) * static_cast<std::size_t>(raster_h_), 0);
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
@@ -77,7 +89,7 @@ void figure::save(const std::string& path) const {
   cairo_surface_t* surface = png ? cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_)
                                  : cairo_svg_surface_create(path.c_str(), width_, height_);
   cairo_t* cr = cairo_create(surface);
-  const double plot_w = width_ - left - right, plot_h = height_ - top - bottom;
+  const double plot_w = width_ - left - right_margin_, plot_h = height_ - top - bottom;
   auto sx = [&](double x) { return left + (x - x_.lo) / (x_.hi - x_.lo) * plot_w; };
   auto sy = [&](double y) { return top + (1 - (y - y_.lo) / (y_.hi - y_.lo)) * plot_h; };
 
@@ -129,6 +141,17 @@ void figure::save(const std::string& path) const {
         }
       }
       cairo_stroke(cr);
+    } else if (l.kind == layer::kind_cells) {
+      // Edges on whole pixels, outwards, without antialiasing: neighbouring cells overlap by at most
+      // a pixel rather than leave a seam where their shared edge rounds two ways.
+      cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+      for (std::size_t i = 0; i < l.x.size() && i < l.y.size(); ++i) {
+        const double x0 = std::floor(sx(l.x[i] - l.size / 2)), x1 = std::ceil(sx(l.x[i] + l.size / 2));
+        const double y0 = std::floor(sy(l.y[i] + l.height / 2)), y1 = std::ceil(sy(l.y[i] - l.height / 2));
+        cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+      }
+      cairo_fill(cr);
+      cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
     } else {
       for (std::size_t i = 0; i < l.x.size() && i < l.y.size(); ++i) {
         cairo_arc(cr, sx(l.x[i]), sy(l.y[i]), l.size, 0, 2 * M_PI);
@@ -181,14 +204,15 @@ void figure::save(const std::string& path) const {
   cairo_move_to(cr, left + plot_w / 2 - ext.width / 2, 38);
   cairo_show_text(cr, title_.c_str());
   double legend_y = top + 26;
+  const double legend_x = right_margin_ == right_inside ? left + plot_w - 190 : left + plot_w + 20;
   cairo_set_font_size(cr, 17);
   for (const layer& l : layers_) {
     if (l.legend.empty()) continue;
     cairo_set_source_rgb(cr, l.color[0], l.color[1], l.color[2]);
-    cairo_rectangle(cr, left + plot_w - 190, legend_y - 12, 24, 12);
+    cairo_rectangle(cr, legend_x, legend_y - 12, 24, 12);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, left + plot_w - 158, legend_y);
+    cairo_move_to(cr, legend_x + 32, legend_y);
     cairo_show_text(cr, l.legend.c_str());
     legend_y += 24;
   }

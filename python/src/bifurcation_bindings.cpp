@@ -101,8 +101,7 @@ diagram bifurcation(const py::handle& kappa, const py::handle& r, const py::hand
   s.initial_conditions = whole_argument("initial_conditions", initial_conditions, 1, 1000000000);
   s.zeno = parse_zeno_policy("zeno", argument_text(zeno));
   s.seed = static_cast<std::uint64_t>(whole_argument("seed", seed, 0, std::numeric_limits<std::int64_t>::max()));
-  s.w0_max = checked_argument<double>(
-      "w0_max", w0_max, [](double x) { return x > 0; }, "must be > 0");
+  s.w0_max = checked_argument<double>("w0_max", w0_max, is_positive, positive_rule);
   const unsigned thread_number = thread_count(static_cast<int>(whole_argument("threads", threads, 0, 1024)));
   const auto k_n = static_cast<std::int64_t>(kappas.size());
   const double points =

@@ -7,6 +7,7 @@
 #include "chatter/analysis/chattering_entry.hpp"
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/chattering_region_border.hpp"
+#include "chatter/io/curve_text.hpp"
 #include "convert.hpp"
 #include "curve_columns.hpp"
 
@@ -91,10 +92,8 @@ region_columns run_icr(const py::handle& kappa, const py::handle& r, int levels,
     icr = find_chattering_region(map, levels, tracking);
   }
   if (!icr) {
-    throw error(fmt::format(
-        "kappa '{}': the invariant manifold from (tau_D, 0) does not come back to w = 0 within {} levels, so there "
-        "is no invariant chattering region (it exists for kappa >= kappa_hat; chatter.kappa_hat gives kappa_hat)",
-        argument_text(kappa), levels > 0 ? levels : chattering_region_levels(map, Real(1) / 1000)));
+    throw error(no_chattering_region_text(argument_style::keyword, argument_text(kappa),
+                                          levels > 0 ? levels : chattering_region_levels(map, Real(1) / 1000)));
   }
   region_columns out;
   out.tau_c = to_python(icr->tau_c);
@@ -131,8 +130,7 @@ region_columns icr(const py::handle& kappa, const py::handle& r, const py::handl
     g.nx = static_cast<int>(whole_argument("grid", nx, 1, 4000));
     g.ny = static_cast<int>(whole_argument("grid", ny, 1, 4000));
   }
-  g.w_max = checked_argument<double>(
-      "w_max", w_max, [](double x) { return x > 0; }, "must be > 0");
+  g.w_max = checked_argument<double>("w_max", w_max, is_positive, positive_rule);
   g.threads = thread_count(static_cast<int>(whole_argument("threads", threads, 0, 1024)));
   return with_precision(choice, [&]<class Real>() { return run_icr<Real>(kappa, r, level_count, tau, w, g); });
 }

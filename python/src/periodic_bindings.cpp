@@ -111,7 +111,8 @@ periodic_result periodic(const py::handle& r, const py::handle& kappa, const py:
   }
   const auto largest = n_max.is_none() ? 5 : static_cast<int>(whole_argument("n_max", n_max, 1, 1000));
   if (kappa.is_none()) return bifurcation_table(rr, largest);
-  const impact_map<double> map(parameter_arguments<double>(kappa, r));
+  const impact_map<double> map(parameters<double>(
+      checked_argument<double>("kappa", kappa, parameters<double>::valid_kappa, parameters<double>::kappa_rule), rr));
   if (!orbit.is_none()) return newton_periodic_orbit(map, orbit, start);
   return period_one_table(map, largest);
 }

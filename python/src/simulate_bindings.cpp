@@ -141,8 +141,6 @@ run_counts run_moreau(const parameters<double>& p, double h, double t0, double x
   return {steps, book.impacts, book.contact_phases, 0, event::flight};
 }
 
-bool positive(double x) { return x > 0; }
-
 constexpr double default_moreau_step = 1e-4;  // periods, the CLI's --h
 
 // A column in SI units: the dimensionless one times a factor.
@@ -174,7 +172,7 @@ simulation simulate(const py::handle& kappa_value, const py::handle& r, const py
   const py::object kappa =
       kappa_value.is_none() ? py::object(py::str(kappa_from)) : py::reinterpret_borrow<py::object>(kappa_value);
   const parameters<double> p = parameter_arguments<double>(kappa, r);
-  const double t_end = checked_argument<double>("t_end", t_end_value, positive, "must be > 0");
+  const double t_end = checked_argument<double>("t_end", t_end_value, is_positive, positive_rule);
   // Beyond these a flight spans more than 1e6 periods, where double cannot resolve the phase.
   const std::string x0_text = argument_text(x0_value);
   const double x0 = checked_argument<double>(
@@ -184,7 +182,7 @@ simulation simulate(const py::handle& kappa_value, const py::handle& r, const py
       "v0", v0_value, [](double v) { return std::abs(v) <= 1e6; }, "the initial velocity must lie in [-1e6, 1e6]");
   const double t0 = real_argument<double>("t0", t0_value);
   const double h =
-      h_value.is_none() ? default_moreau_step : checked_argument<double>("h", h_value, positive, "must be > 0");
+      h_value.is_none() ? default_moreau_step : checked_argument<double>("h", h_value, is_positive, positive_rule);
   const std::int64_t samples = whole_argument("samples", samples_value, 1, 100000000);
   const si_scales u = parse_si_scales(units, argument_style::keyword);
   std::int64_t steps = 0;

@@ -13,8 +13,7 @@ curve_setup parse_curve_options(const curve_option_text& o, argument_style style
     return parse_checked<double>(name, text, valid, rule);
   };
   curve_setup s{};
-  const double w_max = read(
-      "w-max", o.w_max, [](double x) { return x > 0; }, "must be > 0");
+  const double w_max = read("w-max", o.w_max, is_positive, std::string(positive_rule));
   const double step = read(
       "step", o.step, [](double x) { return x >= 1e-6 && x <= 0.1; }, "must lie in [1e-6, 0.1]");
   s.w_min = read(
@@ -29,6 +28,14 @@ curve_setup parse_curve_options(const curve_option_text& o, argument_style style
   s.phase_from = read(
       "phase-from", o.phase_from, [](double x) { return std::abs(x) <= 1; }, "must lie in [-1, 1]");
   return s;
+}
+
+std::string no_chattering_region_text(argument_style style, std::string_view kappa_text, int levels) {
+  return fmt::format(
+      "{} '{}': the invariant manifold from (tau_D, 0) does not come back to w = 0 within {} levels, so there is no "
+      "invariant chattering region (it exists for kappa >= kappa_hat; {} gives kappa_hat)",
+      argument_name(style, "kappa"), kappa_text, levels,
+      style == argument_style::option ? "chatter threshold" : "chatter.kappa_hat");
 }
 
 std::string power_of_two_text(int e) {

@@ -8,8 +8,7 @@ namespace chatter {
 namespace {
 
 double positive(argument_style style, const char* words, const std::string& text) {
-  return parse_checked<double>(
-      argument_name(style, words), text, [](double x) { return x > 0; }, "must be > 0");
+  return parse_checked<double>(argument_name(style, words), text, is_positive, positive_rule);
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ same "return-number auto" return-number --kappa 1.3:1.5:6 --r 0.8 --precision au
 same "threshold" threshold --r 0.6:0.9:6
 same "threshold mpfr:25" threshold --r 0.7:0.9:3 --precision mpfr:25 --digits 15
 same "threshold auto" threshold --r 0.7:0.9:3 --precision auto --digits 12
+same "return-map" return-map --r 0.6:0.9:2 --kappa 1.3:1.9:3 --max-impacts 100
 
 "$chatter" return-number --kappa 1.3:1.5:4 --r 0.8 --precision auto --max-impacts 300 2>/dev/null >"$tmp/alone"
 on_ranks 1 return-number --kappa 1.3:1.5:4 --r 0.8 --precision auto --max-impacts 300 2>/dev/null >"$tmp/one"
@@ -61,6 +62,13 @@ on_ranks 2 bifurcation --kappa 0.5:2:8 --r 0.8 --transient 100 --record 3 --ics 
   [ "$(head -c 4 "$tmp/d.png" | od -An -c | tr -d ' ')" = "211PNG" ] && pass || fail "bifurcation figure on ranks"
 on_ranks 2 threshold --r 0.6:0.9:4 --plot "$tmp/t.svg" >/dev/null && grep -q "<svg" "$tmp/t.svg" && pass ||
   fail "threshold figure on ranks"
+# The return map's SLURM example without SLURM: HDF5 and figure from two ranks; submitted again, done.
+for run in 1 2; do
+  CHATTER=$chatter SLURM_SUBMIT_DIR=$examples/../.. OUT=$tmp/map R_GRID=0.6:0.9:2 KAPPA_GRID=1.3:1.9:3 MAX_IMPACTS=100 \
+    SLURM_CPUS_PER_TASK=1 LAUNCH="$mpirun --quiet -np 2" bash "$examples/return_map.sbatch" >>"$tmp/map.log" 2>&1
+done
+[ "$(head -c 4 "$tmp/map.h5" | od -An -c | tr -d ' ')" = "211HDF" ] && [ "$(head -c 4 "$tmp/map.png" | od -An -c | tr -d ' ')" = "211PNG" ] &&
+  grep -q "map.h5: done" "$tmp/map.log" && pass || fail "the return map's SLURM example: $(cat "$tmp/map.log")"
 [ "$(ls "$tmp" | grep -c '\.part[0-9]')" -eq 0 ] && pass || fail "temporaries left: $(ls "$tmp")"
 
 # expect_error on ranks: one error line from rank 0, exit 2, nothing on stdout.
@@ -81,6 +89,7 @@ expect_ranks_error "bad option" "--r '1.5'" return-number --kappa 1.3:1.5:4 --r 
 expect_ranks_error "unknown option" "--bogus" bifurcation --kappa 1:2:4 --r 0.8 --bogus
 expect_ranks_error "more ranks than work" "mpirun -np 2: more processes than the 1 kappa values" return-number --kappa 1.3 --r 0.8
 expect_ranks_error "more ranks than r" "more processes than the 1 values of r" threshold --r 0.8
+expect_ranks_error "more ranks than cells" "more processes than the 1 cells of the map" return-map --r 0.8 --kappa 1.5
 expect_ranks_error "a subcommand that does not share" "orbit runs on one process" orbit --kappa 1.8 --r 0.8 -n 3
 expect_ranks_error "unwritable output" "/nonexistent" bifurcation --kappa 1:2:4 --r 0.8 --out /nonexistent/x.csv
 # An item that fails while running, on whichever rank draws it: r = 0.999999, where kappa_hat's

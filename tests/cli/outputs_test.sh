@@ -43,5 +43,13 @@ echo old >c.csv
 expect_error "figure named .png" "" simulate --kappa 1.5 --r 0.8 --t-end 2 --out c.csv --plot .png
 expect_error "orbit figure named .png" "" orbit --kappa 1.8 --r 0.8 -n 5 --plot .png
 [ "$(cat c.csv)" = old ] && pass || fail "c.csv replaced"
+# Two outputs naming one file (also through a link, or another spelling of it): refused before any
+# work, since one would overwrite the other; the file stays as it was.
+expect_error_saying "one file for two outputs" "named for two outputs" "" \
+  return-number --r 0.8 --kappa 1.3:1.4:3 --out c.png --plot c.png
+ln -s c.csv c-link.csv
+expect_error "one file through a link" "" simulate --kappa 1.5 --r 0.8 --t-end 2 --out c.csv --impacts c-link.csv
+expect_error "one file spelt twice" "" simulate --kappa 1.5 --r 0.8 --t-end 2 --out c.csv --impacts ./c.csv
+[ "$(cat c.csv)" = old ] && [ ! -e c.png ] && pass || fail "a refused run touched c.csv: $(ls)"
 
 finish

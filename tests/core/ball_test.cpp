@@ -1,6 +1,8 @@
 // The ball real type: enclosures, three-valued decisions, and the conversions the map relies on.
 #include "chatter/ball.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "chatter/real_types.hpp"
@@ -41,6 +43,20 @@ TEST(Ball, FloorIsADecision) {
   EXPECT_EQ(static_cast<long>(ceil(ball::from_decimal("2.5"))), 3);
   const ball near_three = widen(ball(3), ball(1e-40));
   EXPECT_THROW((void)floor(near_three), undecided);
+}
+
+TEST(Ball, DoublesBelowAndAboveEnclose) {
+  const precision_scope<ball> scope(50);
+  const ball third = ball(1) / 3;
+  const double lo = lower_double(third), hi = upper_double(third);
+  EXPECT_TRUE(certainly_less(ball(lo), third));
+  EXPECT_TRUE(certainly_greater(ball(hi), third));
+  EXPECT_EQ(std::nextafter(lo, 1.0), hi);   // the two doubles next to 1/3
+  EXPECT_EQ(lower_double(ball(0.5)), 0.5);  // an exact double is its own bound
+  EXPECT_EQ(upper_double(ball(0.5)), 0.5);
+  const ball wide = widen(ball(1), ball(0.25));  // [0.75, 1.25]
+  EXPECT_LE(lower_double(wide), 0.75);
+  EXPECT_GE(upper_double(wide), 1.25);
 }
 
 TEST(Ball, FunctionsEncloseTheirValues) {

@@ -62,6 +62,21 @@ TEST(Figure, SinglePointsStayVisibleInADensityRaster) {
   std::filesystem::remove(path);
 }
 
+TEST(Figure, CellsTileTheirAreaWithoutSeamsAndTheLegendGoesBeside) {
+  // Four cells of 0.5 x 0.5 fill the unit square; with the legend beside, the plot area is
+  // x 110 to 950 (1200 - 250) and y 60 to 710 (800 - 90).
+  figure f("cells", {0, 1, "x"}, {0, 1, "y"});
+  f.legend_beside();
+  f.cells({0.25, 0.75, 0.25, 0.75}, {0.25, 0.25, 0.75, 0.75}, 0.5, 0.5, {0.1, 0.1, 0.4}, "cells");
+  const std::string path = temp("chatter_figure_cells.png");
+  f.save(path);
+  const long area = (946 - 114) * (706 - 64);
+  EXPECT_EQ(dark_pixels(path, 114, 64, 946, 706), area);  // every pixel inside, the middle lines too
+  EXPECT_EQ(dark_pixels(path, 528, 64, 533, 706), 5 * (706 - 64));
+  EXPECT_GT(dark_pixels(path, 960, 60, 1200, 120), 100);  // the legend's swatch and text, right of the frame
+  std::filesystem::remove(path);
+}
+
 TEST(Figure, SvgHasTextAndPngOrSvgOnly) {
   figure f("title here", {0, 1, "kappa"}, {0, 1, "w"});
   f.points({0.5}, {0.5}, {1, 0, 0}, 3.0);

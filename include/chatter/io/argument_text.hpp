@@ -61,6 +61,10 @@ Real parse_checked(std::string_view name, const std::string& text, Rule&& valid,
   return check_argument<Real>(name, text, parse_option<Real>(name, text), valid, rule);
 }
 
+// A length, a time, a frequency: > 0.
+inline constexpr std::string_view positive_rule = "must be > 0";
+inline bool is_positive(double x) { return x > 0; }
+
 // A velocity: finite and >= 0 as typed (is_negative_decimal: "-0" is negative too).
 inline constexpr std::string_view velocity_rule = "w must be >= 0";
 template <real_number Real>

@@ -34,6 +34,10 @@ struct curve_setup {
 // in [-1, 1]; "NAME 'TEXT': RULE" otherwise, the names spelt in the given style.
 curve_setup parse_curve_options(const curve_option_text& o, argument_style style);
 
+// icr's error where the invariant manifold does not come back to w = 0 within `levels` levels:
+// "NAME 'KAPPA': ...", with the front end's way to kappa_hat.
+std::string no_chattering_region_text(argument_style style, std::string_view kappa_text, int levels);
+
 // 2^e to two significant digits ("1.5e-151"), for exponents beyond any floating type's range.
 std::string power_of_two_text(int e);
 

@@ -68,6 +68,10 @@ void check_proven_threshold_digits(std::string_view digits_name, int digits, std
 inline constexpr int proven_shown_digits = 25;
 std::string proven_value_text(const ball& x);
 
+// A parameter in a result's row: the decimal as typed, or a grid point's enclosure to 17
+// significant digits.
+std::string parameter_text(const decimal_parameter& p);
+
 // An end of kappa_hat's proven bracket, an exact point: digits + 6 significant digits, enough to
 // show where the two ends part and one more.
 std::string bracket_end_text(const ball& end, int digits);

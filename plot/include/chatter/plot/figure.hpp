@@ -1,7 +1,7 @@
 #pragma once
 // Figures as PNG or SVG (by the file's extension), drawn with Cairo: axes with
-// ticks and labels, a title, lines, points and density rasters for diagrams with
-// millions of points. The core library never includes this.
+// ticks and labels, a title, lines, points, maps of cells and density rasters for
+// diagrams with millions of points. The core library never includes this.
 #include <array>
 #include <string>
 #include <vector>
@@ -26,6 +26,12 @@ class figure {
   // Dots of the given radius in pixels.
   void points(const std::vector<double>& x, const std::vector<double>& y, rgb color, double radius = 1.0,
               std::string legend = {});
+  // Filled rectangles, width x height in axis units, centred on (x[i], y[i]): the cells of a map.
+  void cells(const std::vector<double>& x, const std::vector<double>& y, double width, double height, rgb color,
+             std::string legend = {});
+  // The legend right of the plot area rather than inside it, for a plot area the layers fill.
+  // Before density(), whose raster is the plot area.
+  void legend_beside();
   // Counts of (x, y) on a pixel grid of the plot area, shaded darker with more points
   // (logarithmically), so that a single point stays visible among millions.
   void density(const std::vector<double>& x, const std::vector<double>& y);
@@ -35,15 +41,17 @@ class figure {
 
  private:
   struct layer {
-    enum kind_t { kind_line, kind_points } kind;
+    enum kind_t { kind_line, kind_points, kind_cells } kind;
     std::vector<double> x, y;
     rgb color;
-    double size;
+    double size;  // line width, dot radius (pixels) or cell width (axis units)
     std::string legend;
+    double height = 0;  // cell height (axis units)
   };
   std::string title_;
   axis x_, y_;
   int width_, height_;
+  double right_margin_;
   std::vector<layer> layers_;
   std::vector<unsigned> counts_;  // density raster, plot-area pixels, row 0 at the top
   int raster_w_ = 0, raster_h_ = 0;
