@@ -7,6 +7,7 @@
 // the trajectory chatters at once near kappa_hat, R = 0) or inside it.
 #include <cstdint>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "chatter/analysis/proven_return_number.hpp"
