@@ -28,7 +28,9 @@ TEST(ImpactMapBall, EnclosesTheMpfrValuesOnRandomStates) {
   std::mt19937_64 rng(20261215);
   std::uniform_real_distribution<double> phase(0.0, 1.0), velocity(0.0, 3.0);
   int checked = 0;
-  for (double kappa : {1.1, 1.4, 1.8, 2.5}) {
+  // kappa <= 1: a flight is one concave piece, which ends at the flight's bound itself (that the
+  // balls could not tell from itself: every such step was undecided).
+  for (double kappa : {0.6, 0.95, 1.1, 1.4, 1.8, 2.5}) {
     const impact_map<mpfr50> m50{parameters<mpfr50>(kappa, 0.8)};
     for (int i = 0; i < 40; ++i) {
       const double tau = phase(rng), w = velocity(rng);
@@ -48,7 +50,7 @@ TEST(ImpactMapBall, EnclosesTheMpfrValuesOnRandomStates) {
       }
     }
   }
-  EXPECT_GT(checked, 300);
+  EXPECT_GT(checked, 450);
 }
 
 // Near the grazing set B^1 of the double map (kappa = 1.8: from the grazing state P^-1(1.75, 0)),

@@ -234,7 +234,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     return detail::solve_landing(f, lo, b_, true, guess, tol, evaluations);
   };
   for (;;) {
-    const bool last_piece = !(b < s_end);
+    // A single piece (kappa <= 1) ends at s_end itself: b is that ball, which a ball comparison
+    // could not tell from itself.
+    const bool last_piece = pieces.single_piece || !(b < s_end);
     if (last_piece) {
       b = s_end;
       // xi(s_end) < 0 by the bound: the root is in (a, s_end] and, on a concave piece or
