@@ -67,6 +67,7 @@ add_library(chatter
   src/analysis/proven_return_number.cpp
   src/analysis/proven_threshold.cpp
   src/analysis/proven_orbit.cpp
+  src/analysis/proven_brute_force.cpp
   src/io/argument_text.cpp
   src/io/curve_text.cpp
   src/io/decimal_text.cpp

@@ -63,33 +63,38 @@ namespace {
 // Digits that a run needs besides those its impacts lose (the decisions' own margin).
 constexpr int base_digits = 30;
 
-int digits_for(double loss_per_impact, std::int64_t impacts) {
+}  // namespace
+
+int ladder_digits_for(double loss_per_impact, std::int64_t impacts) {
   return base_digits + static_cast<int>(std::ceil(loss_per_impact * static_cast<double>(impacts)));
 }
-
-}  // namespace
 
 int estimated_start_digits(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return) {
   const zeno_map<double> exact{impact_map<double>{parameters<double>(kappa.estimate(), r.estimate())},
                                zeno_policy::resolve};
   const detachment_return<double> d = follow_detachment_orbit(exact, max_return);
-  if (d.status == return_status::returned) return digits_for(0.6, d.R);
+  if (d.status == return_status::returned) return ladder_digits_for(0.6, d.R);
   // No return in double: most likely none in truth either, and that run must go all the way.
   // Balls lose more digits per impact than the orbit's neighbours diverge (their radii add up
   // in absolute value, the wrapping effect): about 0.6 to 0.7 on the long transients at r = 0.8.
-  return digits_for(0.75, max_return + 2);
+  return ladder_digits_for(0.75, max_return + 2);
+}
+
+int next_rung_digits(int digits, std::int64_t impacts, std::int64_t needed) {
+  const int doubled = 2 * digits;
+  if (impacts <= 0) return doubled;
+  // The run lost its digits at a roughly constant rate.
+  const double loss = static_cast<double>(digits - base_digits) / static_cast<double>(impacts);
+  const int enough = ladder_digits_for(1.15 * loss, needed);
+  // At least a quarter more: a run that went (nearly) all the way may have stopped at a
+  // decision that needs a few more digits than its impacts lost.
+  return std::min(doubled, std::max(enough, digits + digits / 4));
 }
 
 int next_rung_digits(const proven_return& failed, std::int64_t max_return) {
-  const int doubled = 2 * failed.digits;
-  if (failed.impacts <= 0) return doubled;
-  // The run lost its digits at a roughly constant rate; no run goes further than R_max impacts
-  // before its last chattering (which contracts and costs no digits).
-  const double loss = static_cast<double>(failed.digits - base_digits) / static_cast<double>(failed.impacts);
-  const int enough = digits_for(1.15 * loss, max_return + 2);
-  // At least a quarter more: a run that went (nearly) all the way may have stopped at a
-  // decision that needs a few more digits than its impacts lost.
-  return std::min(doubled, std::max(enough, failed.digits + failed.digits / 4));
+  // No run goes further than R_max impacts before its last chattering (which contracts and
+  // costs no digits).
+  return next_rung_digits(failed.digits, failed.impacts, max_return + 2);
 }
 
 proven_return proven_return_number(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return,

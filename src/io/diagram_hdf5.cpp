@@ -57,6 +57,9 @@ void write_hdf5(const std::string& path, const hdf5_diagram& d) {
   write_dataset(file.id, "/phase", H5T_NATIVE_DOUBLE, grid, d.phase);
   write_dataset(file.id, "/w", H5T_NATIVE_DOUBLE, grid, d.w);
   write_dataset(file.id, "/event", H5T_NATIVE_INT8, grid, d.event);
+  if (!d.proven.empty()) {
+    write_dataset(file.id, "/proven", H5T_NATIVE_INT8, {k, static_cast<hsize_t>(d.initial_conditions)}, d.proven);
+  }
   for (const auto& [key, value] : d.attributes) {
     handle type{H5Tcopy(H5T_C_S1), H5Tclose};
     check(H5Tset_size(type.id, value.size() + 1), "string type");
@@ -79,6 +82,9 @@ hdf5_diagram read_hdf5(const std::string& path) {
   d.phase = read_dataset<double>(file.id, "/phase", H5T_NATIVE_DOUBLE, dims);
   d.w = read_dataset<double>(file.id, "/w", H5T_NATIVE_DOUBLE, dims);
   d.event = read_dataset<std::int8_t>(file.id, "/event", H5T_NATIVE_INT8, dims);
+  if (H5Lexists(file.id, "/proven", H5P_DEFAULT) > 0) {
+    d.proven = read_dataset<std::int8_t>(file.id, "/proven", H5T_NATIVE_INT8, dims);
+  }
   return d;
 }
 

@@ -73,9 +73,16 @@ struct precision_ladder {
 // per impact of R_max where it does not return.
 int estimated_start_digits(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return);
 
-// The rung after an undecided run: twice its digits, or fewer where its loss per impact says
-// that fewer carry R_max impacts (1.15 times that loss), but at least a quarter more.
+// The rung after a run at `digits` that failed after `impacts` impacts: twice its digits, or
+// fewer where its loss per impact says that fewer carry `needed` impacts (1.15 times that loss),
+// but at least a quarter more.
+int next_rung_digits(int digits, std::int64_t impacts, std::int64_t needed);
+// For the return number: R_max impacts and the return's own.
 int next_rung_digits(const proven_return& failed, std::int64_t max_return);
+
+// Digits that a run carrying `impacts` impacts at `loss_per_impact` digits each needs, with the
+// decisions' own margin.
+int ladder_digits_for(double loss_per_impact, std::int64_t impacts);
 
 proven_return proven_return_number(const decimal_parameter& kappa, const decimal_parameter& r, std::int64_t max_return,
                                    const precision_ladder& ladder);
