@@ -16,6 +16,7 @@ struct bifurcation_options {
   std::int64_t ics = 10;
   std::string zeno = "resolve";
   std::string precision = "double";
+  int max_digits = 20000;  // the ladder's last rung, --precision auto
   int threads = 0;
   std::int64_t seed = 1;
   std::string out;
@@ -23,6 +24,6 @@ struct bifurcation_options {
 };
 
 void setup_bifurcation(CLI::App& app, bifurcation_options& options);
-void run_bifurcation(const bifurcation_options& options, std::ostream& out);
+void run_bifurcation(const bifurcation_options& options, std::ostream& out, const CLI::App& app);
 
 }  // namespace chatter::cli

@@ -103,8 +103,8 @@ int run_cli(int argc, char** argv) {
       *app.add_subcommand("accumulations", "The accumulation points one orbit meets under each --zeno policy"),
       accumulations);
   bifurcation_options bifurcation;
-  setup_bifurcation(*app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid"),
-                    bifurcation);
+  CLI::App* bifurcation_app = app.add_subcommand("bifurcation", "Brute-force bifurcation diagram over a kappa grid");
+  setup_bifurcation(*bifurcation_app, bifurcation);
   classify_options classify;
   setup_classify(
       *app.add_subcommand("classify", "Shares of a brute-force diagram: scattered, periodic, at zero flight time"),
@@ -152,7 +152,7 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);
     if (app.got_subcommand("simulate")) run_simulate(simulate, std::cout, *simulate_app);
     if (app.got_subcommand("accumulations")) run_accumulations(accumulations, std::cout);
-    if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout);
+    if (app.got_subcommand("bifurcation")) run_bifurcation(bifurcation, std::cout, *bifurcation_app);
     if (app.got_subcommand("classify")) run_classify(classify, std::cout);
     if (app.got_subcommand("divergence")) run_divergence(divergence, std::cout);
     if (app.got_subcommand("periodic")) run_periodic(periodic, std::cout);

@@ -24,6 +24,10 @@ namespace chatter::cli {
 // Work a single run may be asked for, checked before it starts (and stated in --help).
 inline constexpr std::int64_t max_grid_points = 1000000000;  // points of A:B:N
 inline constexpr double max_impacts_total = 1e11;            // impacts of a sweep, about an hour
+inline constexpr double max_proven_impacts = 1e8;            // on balls an impact costs 40 us to 2 ms
+// A proven diagram's trajectories share out evenly: at most a day of work for each worker (a thread
+// of a process of the team).
+inline constexpr double max_proven_impacts_per_worker = 5e7;
 
 // ---------------------------------------------------------------- declaring options
 

@@ -101,8 +101,6 @@ struct return_number_points {
   }
 };
 
-constexpr double max_proven_impacts = 1e8;  // on balls an impact costs 40 us to 2 ms
-
 // Grid points times R_max, the impacts the run may have to take, against the limit stated in --help.
 void check_work(const return_number_options& o, std::int64_t points, double limit) {
   const double impacts = static_cast<double>(points) * static_cast<double>(o.max_impacts + 1);
@@ -227,10 +225,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     const proven_return& x = results[i];
     const bool ret = x.proven && x.status == return_status::returned;
-    const std::string k = kappa[i].count == 1 ? kappa[i].first : [&] {
-      const precision_scope<ball> scope(30);
-      return midpoint_text(kappa[i].enclose(), 17);
-    }();
+    const std::string k = decimal_parameter_text(kappa[i]);
     std::string reason = x.reason;
     for (char& c : reason)
       if (c == ',') c = ';';

@@ -82,6 +82,12 @@ void check_proven_threshold_digits(std::string_view digits_name, int digits, std
 
 std::string proven_value_text(const ball& x) { return midpoint_text(x, proven_shown_digits); }
 
+std::string decimal_parameter_text(const decimal_parameter& x) {
+  if (x.count == 1) return x.first;
+  const precision_scope<ball> scope(30);
+  return midpoint_text(x.enclose(), 17);
+}
+
 std::string bracket_end_text(const ball& end, int digits) { return midpoint_text(end, digits + 6); }
 
 }  // namespace chatter

@@ -26,6 +26,7 @@ same() {
 
 same "bifurcation" bifurcation --kappa 0.5:2:24 --r 0.8 --transient 300 --record 6 --ics 5
 same "bifurcation stall" bifurcation --kappa 1:2:9 --r 0.8 --transient 300 --record 4 --ics 3 --zeno stall
+same "bifurcation auto" bifurcation --kappa 1:1.8:4 --r 0.8 --transient 100 --record 4 --ics 2 --precision auto
 same "return-number double,quad" return-number --kappa 1.3:1.5:12 --r 0.8
 same "return-number long-double,mpfr:30" return-number --kappa 1.25:1.45:8 --r 0.8 --precision long-double,mpfr:30
 same "return-number auto" return-number --kappa 1.3:1.5:6 --r 0.8 --precision auto --max-impacts 400

@@ -68,6 +68,10 @@ void check_proven_threshold_digits(std::string_view digits_name, int digits, std
 inline constexpr int proven_shown_digits = 25;
 std::string proven_value_text(const ball& x);
 
+// A parameter of a proven run as a CSV shows it: the decimal as typed, or a grid point's
+// midpoint at 30 digits to 17 significant digits.
+std::string decimal_parameter_text(const decimal_parameter& x);
+
 // An end of kappa_hat's proven bracket, an exact point: digits + 6 significant digits, enough to
 // show where the two ends part and one more.
 std::string bracket_end_text(const ball& end, int digits);
