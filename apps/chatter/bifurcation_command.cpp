@@ -79,14 +79,14 @@ void require_grid(const bifurcation_options& o) {
 
 // The sizes of a run against its limits: points kept in memory, impacts of work (the limit's
 // text says what it is and why).
-void check_size(std::int64_t kappas, const bifurcation_options& o, double max_points, const char* memory,
+void check_size(std::int64_t kappas, const bifurcation_options& o, double max_points, const char* points_text,
                 double max_impacts, const std::string& limit_text) {
   const double points = static_cast<double>(kappas) * static_cast<double>(o.ics) * static_cast<double>(o.record);
   if (points > max_points) {
     throw error(
         fmt::format("{} kappa x {} initial conditions x {} records = {:.3g} points: more than the limit "
-                    "of {:.0e} ({})",
-                    kappas, o.ics, o.record, points, max_points, memory));
+                    "of {}",
+                    kappas, o.ics, o.record, points, points_text));
   }
   const double impacts = static_cast<double>(kappas) * static_cast<double>(o.ics) *
                          (static_cast<double>(o.transient) + static_cast<double>(o.record));
@@ -136,7 +136,7 @@ void run_double(const bifurcation_options& o, std::ostream& out) {
   with_precision(parse_precision("--precision", o.precision, {}), [&]<class Real>() {
     require_grid(o);
     const brute_force_settings<Real> s = double_settings<Real>(o);
-    check_size(s.kappa.n, o, 2e8, "about 10 GB in memory", max_impacts_total,
+    check_size(s.kappa.n, o, 2e8, "2e8 (about 10 GB in memory)", max_impacts_total,
                fmt::format("{:.0e} (hours of work; split the grid)", max_impacts_total));
     require_work_for_team(s.kappa.n, "kappa values");
     const bool hdf5 = names_hdf5(o.out);
@@ -238,7 +238,7 @@ void run_proven(const bifurcation_options& o, std::ostream& out) {
   require_work_for_team(kappas, "kappa values");
   const sweep_workers workers = sweep_workers_for(o.threads);
   const double count = static_cast<double>(workers.threads) * (workers.team ? workers.team->size() : 1);
-  check_size(kappas, o, 1e7, "balls in memory", max_proven_impacts_per_worker * count,
+  check_size(kappas, o, 1e7, "1e7 for --precision auto (balls in memory)", max_proven_impacts_per_worker * count,
              fmt::format("{:.0e} per worker x {:.0f} (threads x processes) for --precision auto (days of work; "
                          "split the grid, or share it among a cluster's ranks)",
                          max_proven_impacts_per_worker, count));
