@@ -220,7 +220,124 @@ std::string csv_text(std::string s) {
   return s;
 }
 
-void run_proven(const bifurcation_options& o, std::ostream& out) {
+// A proven diagram beside the double one of the same grid and starts.
+struct proven_diagram {
+  const proven_brute_force_settings& s;
+  const std::vector<proven_trajectory>& proven;
+  const brute_force_diagram<double>& plain;
+
+  std::int64_t kappas() const { return static_cast<std::int64_t>(s.kappa.size()); }
+  const proven_trajectory& trajectory(std::int64_t k, std::int64_t ic) const {
+    return proven[static_cast<std::size_t>(k * s.initial_conditions + ic)];
+  }
+  std::span<const diagram_point<double>> plain_record(std::int64_t k, std::int64_t ic) const {
+    return {&plain.at(k, ic, 0), static_cast<std::size_t>(s.record)};
+  }
+};
+
+void write_proven_hdf5(const proven_diagram& d, const bifurcation_options& o, output_file& file) {
+  const proven_brute_force_settings& s = d.s;
+  hdf5_diagram h{{}, s.initial_conditions, s.record, {}, {}, {}, {}, hdf5_attributes(o), {}};
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  for (std::int64_t k = 0; k < d.kappas(); ++k) {
+    h.kappa.push_back(s.kappa[static_cast<std::size_t>(k)].estimate());
+    for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
+      const proven_trajectory& t = d.trajectory(k, ic);
+      h.proven.push_back(t.proven ? 1 : 0);
+      for (std::int64_t n = 0; n < s.record; ++n) {
+        const diagram_point<ball>* p = t.proven ? &t.points[static_cast<std::size_t>(n)] : nullptr;
+        h.flight_time.push_back(p ? static_cast<double>(p->flight_time) : none);
+        h.phase.push_back(p ? static_cast<double>(p->phase) : none);
+        h.w.push_back(p ? static_cast<double>(p->w) : none);
+        h.event.push_back(static_cast<std::int8_t>(p ? p->what : event::undecided));
+      }
+    }
+  }
+  if (!file.discarded()) write_hdf5(file.temporary_path(), h);
+}
+
+void write_proven_csv(const proven_diagram& d, double tolerance, std::ostream& sink) {
+  const proven_brute_force_settings& s = d.s;
+  fmt::memory_buffer buffer;
+  fmt::format_to(std::back_inserter(buffer),
+                 "kappa,ic,n,flight_time,phase,w,event,proven,digits,radius,double_flight_time,double_agrees,"
+                 "reason\n");
+  for (std::int64_t k = 0; k < d.kappas(); ++k) {
+    const std::string kappa = decimal_parameter_text(s.kappa[static_cast<std::size_t>(k)]);
+    for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
+      const proven_trajectory& t = d.trajectory(k, ic);
+      const int agrees = double_agrees(t, d.plain_record(k, ic), tolerance) ? 1 : 0;
+      const std::string reason = csv_text(t.reason);
+      for (std::int64_t n = 0; n < s.record; ++n) {
+        const std::string plain_flight = format_real(d.plain.at(k, ic, n).flight_time);
+        if (t.proven) {
+          const diagram_point<ball>& p = t.points[static_cast<std::size_t>(n)];
+          fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},1,{},{},{},{},\n", kappa, ic, n + 1,
+                         proven_value_text(p.flight_time), proven_value_text(p.phase), proven_value_text(p.w),
+                         to_string(p.what), t.digits, radius_text(widest(p)), plain_flight, agrees);
+        } else {
+          fmt::format_to(std::back_inserter(buffer), "{},{},{},,,,undecided,0,{},,{},0,{}\n", kappa, ic, n + 1,
+                         t.digits, plain_flight, reason);
+        }
+      }
+    }
+    if (buffer.size() > (1U << 20)) {
+      sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      buffer.clear();
+    }
+  }
+  sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+}
+
+// The proven points as a density raster; the undecided trajectories' kappa in orange along the
+// bottom, below the zero flight times.
+void draw_proven(const proven_diagram& d, const bifurcation_options& o, const dark_region_tally& tally,
+                 output_file& file) {
+  std::vector<double> x, y, undecided_x;
+  double top = 0;
+  for (std::int64_t k = 0; k < d.kappas(); ++k) {
+    const double kappa = d.s.kappa[static_cast<std::size_t>(k)].estimate();
+    for (std::int64_t ic = 0; ic < d.s.initial_conditions; ++ic) {
+      const proven_trajectory& t = d.trajectory(k, ic);
+      if (!t.proven) undecided_x.push_back(kappa);
+      for (const diagram_point<ball>& p : t.points) {
+        x.push_back(kappa);
+        y.push_back(static_cast<double>(p.flight_time));
+        top = std::max(top, y.back());
+      }
+    }
+  }
+  const double lo = d.s.kappa.front().estimate(), hi = d.s.kappa.back().estimate();
+  const plot::axis time_axis = flight_time_axis(top);
+  plot::figure f(fmt::format("proven brute force: r = {}, {} transient impacts, {} starts, zeno = {}: {} of {} "
+                             "trajectories proven",
+                             o.r, d.s.transient, d.s.initial_conditions, o.zeno, tally.proven, tally.trajectories),
+                 {lo, hi > lo ? hi : lo + 1, "κ"}, time_axis);
+  f.density(x, y);
+  if (!undecided_x.empty()) {
+    f.points(undecided_x, std::vector<double>(undecided_x.size(), 0.6 * time_axis.lo), {0.95, 0.55, 0.15}, 1.8,
+             "undecided");
+  }
+  save_figure(f, file);
+}
+
+std::string summary_text(const dark_region_tally& tally, int most_digits, double tolerance) {
+  auto share = [](std::int64_t part, std::int64_t whole) {
+    return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+  };
+  return fmt::format(
+      "bifurcation: {} trajectories, {} proven ({:.1f}%), up to {} digits; the double diagram agrees within {:g} "
+      "on {} ({:.1f}%); its dark (scattered) trajectories: {}, of them dynamics {} ({:.1f}%), rounding {} "
+      "({:.1f}%), undecided {} ({:.1f}%); scattered in the proven diagram: {}\n",
+      tally.trajectories, tally.proven, share(tally.proven, tally.trajectories), most_digits, tolerance, tally.agreeing,
+      share(tally.agreeing, tally.trajectories), tally.double_dark, tally.double_dark_dynamics,
+      share(tally.double_dark_dynamics, tally.double_dark), tally.double_dark_rounding,
+      share(tally.double_dark_rounding, tally.double_dark), tally.double_dark_undecided,
+      share(tally.double_dark_undecided, tally.double_dark), tally.proven_dark);
+}
+
+// The settings of --precision auto, each read and checked by its rule.
+proven_brute_force_settings proven_settings(const bifurcation_options& o) {
   require_grid(o);
   proven_brute_force_settings s;
   s.zeno = zeno_policy_named(o.zeno);
@@ -232,6 +349,11 @@ void run_proven(const bifurcation_options& o, std::ostream& out) {
   s.initial_conditions = o.ics;
   s.seed = static_cast<std::uint64_t>(o.seed);
   s.ladder = {o.max_digits, 0};
+  return s;
+}
+
+void run_proven(const bifurcation_options& o, std::ostream& out) {
+  const proven_brute_force_settings s = proven_settings(o);
   const auto kappas = static_cast<std::int64_t>(s.kappa.size());
   // The double diagram of the same grid and starts, bit for bit what --precision double draws.
   const brute_force_settings<double> plain = double_settings<double>(o);
@@ -242,124 +364,31 @@ void run_proven(const bifurcation_options& o, std::ostream& out) {
              fmt::format("{:.0e} per worker x {:.0f} (threads x processes) for --precision auto (days of work; "
                          "split the grid, or share it among a cluster's ranks)",
                          max_proven_impacts_per_worker, count));
-  const bool hdf5 = names_hdf5(o.out);
   std::unique_ptr<output_file> file = open_output(o.out);
   std::unique_ptr<output_file> figure_file = open_figure(o.plot);
   progress_bar bar("bifurcation");
   const std::vector<proven_trajectory> proven =
       proven_brute_force(s, workers, [&](std::int64_t done, std::int64_t total) { bar.update(done, total); });
-  const brute_force_diagram<double> d = brute_force(plain, workers, [](std::int64_t, std::int64_t) {});
+  const brute_force_diagram<double> plain_diagram = brute_force(plain, workers, [](std::int64_t, std::int64_t) {});
   bar.finish();
-  const auto record = static_cast<std::size_t>(s.record);
-  auto trajectory = [&](std::int64_t k, std::int64_t ic) -> const proven_trajectory& {
-    return proven[static_cast<std::size_t>(k * s.initial_conditions + ic)];
-  };
-  auto plain_record = [&](std::int64_t k, std::int64_t ic) {
-    return std::span<const diagram_point<double>>(&d.at(k, ic, 0), record);
-  };
+  const proven_diagram d{s, proven, plain_diagram};
   const window_rules rules{};  // chatter classify's: 1e-6, periods up to 5
   dark_region_tally tally;
   int most_digits = 0;
   for (std::int64_t k = 0; k < kappas; ++k) {
     for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-      tally.add(trajectory(k, ic), plain_record(k, ic), rules);
-      most_digits = std::max(most_digits, trajectory(k, ic).digits);
+      tally.add(d.trajectory(k, ic), d.plain_record(k, ic), rules);
+      most_digits = std::max(most_digits, d.trajectory(k, ic).digits);
     }
   }
-  if (hdf5) {
-    hdf5_diagram h{{}, s.initial_conditions, s.record, {}, {}, {}, {}, hdf5_attributes(o), {}};
-    const double none = std::numeric_limits<double>::quiet_NaN();
-    for (std::int64_t k = 0; k < kappas; ++k) {
-      h.kappa.push_back(s.kappa[static_cast<std::size_t>(k)].estimate());
-      for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-        const proven_trajectory& t = trajectory(k, ic);
-        h.proven.push_back(t.proven ? 1 : 0);
-        for (std::size_t n = 0; n < record; ++n) {
-          h.flight_time.push_back(t.proven ? static_cast<double>(t.points[n].flight_time) : none);
-          h.phase.push_back(t.proven ? static_cast<double>(t.points[n].phase) : none);
-          h.w.push_back(t.proven ? static_cast<double>(t.points[n].w) : none);
-          h.event.push_back(static_cast<std::int8_t>(t.proven ? t.points[n].what : event::undecided));
-        }
-      }
-    }
-    if (!file->discarded()) write_hdf5(file->temporary_path(), h);
-    file->commit();
-    file.reset();
+  if (names_hdf5(o.out)) {
+    write_proven_hdf5(d, o, *file);
+  } else {
+    write_proven_csv(d, rules.tolerance, file ? file->stream() : out);
   }
-  if (!hdf5) {
-    std::ostream& sink = file ? file->stream() : out;
-    fmt::memory_buffer buffer;
-    fmt::format_to(std::back_inserter(buffer),
-                   "kappa,ic,n,flight_time,phase,w,event,proven,digits,radius,double_flight_time,double_agrees,"
-                   "reason\n");
-    for (std::int64_t k = 0; k < kappas; ++k) {
-      const std::string kappa = decimal_parameter_text(s.kappa[static_cast<std::size_t>(k)]);
-      for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-        const proven_trajectory& t = trajectory(k, ic);
-        const int agrees = double_agrees(t, plain_record(k, ic), rules.tolerance) ? 1 : 0;
-        const std::string reason = csv_text(t.reason);
-        for (std::size_t n = 0; n < record; ++n) {
-          const std::string plain_flight = format_real(d.at(k, ic, static_cast<std::int64_t>(n)).flight_time);
-          if (t.proven) {
-            const diagram_point<ball>& p = t.points[n];
-            fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{},1,{},{},{},{},\n", kappa, ic, n + 1,
-                           proven_value_text(p.flight_time), proven_value_text(p.phase), proven_value_text(p.w),
-                           to_string(p.what), t.digits, radius_text(widest(p)), plain_flight, agrees);
-          } else {
-            fmt::format_to(std::back_inserter(buffer), "{},{},{},,,,undecided,0,{},,{},0,{}\n", kappa, ic, n + 1,
-                           t.digits, plain_flight, reason);
-          }
-        }
-      }
-      if (buffer.size() > (1U << 20)) {
-        sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        buffer.clear();
-      }
-    }
-    sink.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-  }
-  if (figure_file) {
-    std::vector<double> x, y, undecided_x;
-    double top = 0;
-    for (std::int64_t k = 0; k < kappas; ++k) {
-      const double kappa = s.kappa[static_cast<std::size_t>(k)].estimate();
-      for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-        const proven_trajectory& t = trajectory(k, ic);
-        if (!t.proven) undecided_x.push_back(kappa);
-        for (const diagram_point<ball>& p : t.points) {
-          x.push_back(kappa);
-          y.push_back(static_cast<double>(p.flight_time));
-          top = std::max(top, y.back());
-        }
-      }
-    }
-    const double lo = s.kappa.front().estimate(), hi = s.kappa.back().estimate();
-    const plot::axis time_axis = flight_time_axis(top);
-    plot::figure f(fmt::format("proven brute force: r = {}, {} transient impacts, {} starts, zeno = {}: {} of {} "
-                               "trajectories proven",
-                               o.r, s.transient, s.initial_conditions, o.zeno, tally.proven, tally.trajectories),
-                   {lo, hi > lo ? hi : lo + 1, "κ"}, time_axis);
-    f.density(x, y);
-    // Undecided trajectories along the bottom, below the zero flight times.
-    if (!undecided_x.empty()) {
-      f.points(undecided_x, std::vector<double>(undecided_x.size(), 0.6 * time_axis.lo), {0.95, 0.55, 0.15}, 1.8,
-               "undecided");
-    }
-    save_figure(f, *figure_file);
-  }
+  if (figure_file) draw_proven(d, o, tally, *figure_file);
   if (file) file->commit();
-  auto share = [](std::int64_t part, std::int64_t whole) {
-    return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
-  };
-  std::cerr << fmt::format(
-      "bifurcation: {} trajectories, {} proven ({:.1f}%), up to {} digits; the double diagram agrees within {:g} "
-      "on {} ({:.1f}%); its dark (scattered) trajectories: {}, of them dynamics {} ({:.1f}%), rounding {} "
-      "({:.1f}%), undecided {} ({:.1f}%); scattered in the proven diagram: {}\n",
-      tally.trajectories, tally.proven, share(tally.proven, tally.trajectories), most_digits, rules.tolerance,
-      tally.agreeing, share(tally.agreeing, tally.trajectories), tally.double_dark, tally.double_dark_dynamics,
-      share(tally.double_dark_dynamics, tally.double_dark), tally.double_dark_rounding,
-      share(tally.double_dark_rounding, tally.double_dark), tally.double_dark_undecided,
-      share(tally.double_dark_undecided, tally.double_dark), tally.proven_dark);
+  std::cerr << summary_text(tally, most_digits, rules.tolerance);
 }
 
 }  // namespace
