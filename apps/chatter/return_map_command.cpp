@@ -93,9 +93,9 @@ std::string csv(const return_map_settings& s, const return_map& m) {
   fmt::format_to(std::back_inserter(text),
                  "r,kappa,kappa_hat,cell,R,period,tau_inf,tau_inf_radius,digits,impacts,reason\n");
   std::vector<std::string> kappa;
-  for (const decimal_parameter& k : s.kappa) kappa.push_back(parameter_text(k));
+  for (const decimal_parameter& k : s.kappa) kappa.push_back(decimal_parameter_text(k));
   for (std::size_t i = 0; i < s.r.size(); ++i) {
-    const std::string r = parameter_text(s.r[i]), kappa_hat = kappa_hat_text(m.kappa_hat[i]);
+    const std::string r = decimal_parameter_text(s.r[i]), kappa_hat = kappa_hat_text(m.kappa_hat[i]);
     for (std::size_t j = 0; j < s.kappa.size(); ++j) {
       const std::size_t c = i * s.kappa.size() + j;
       const proven_return& x = m.cells[c];
@@ -117,7 +117,7 @@ std::string rows_csv(const return_map_settings& s, const return_map& m) {
   for (std::size_t i = 0; i < s.r.size(); ++i) {
     const return_map_row row = row_summary(m, i, s.kappa.size());
     auto value = [](std::int64_t x) { return x < 0 ? std::string() : std::to_string(x); };
-    text += fmt::format("{},{},{},{},{},{},{},{},{}\n", parameter_text(s.r[i]), kappa_hat_text(m.kappa_hat[i]),
+    text += fmt::format("{},{},{},{},{},{},{},{},{}\n", decimal_parameter_text(s.r[i]), kappa_hat_text(m.kappa_hat[i]),
                         row.computed, row.returned, row.no_return, row.undecided,
                         row.computed > 0 ? fmt::format("{:.1f}", 100.0 * static_cast<double>(row.returned) /
                                                                      static_cast<double>(row.computed))

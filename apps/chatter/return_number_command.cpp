@@ -225,7 +225,7 @@ void run_proven(const return_number_options& o, std::ostream& out) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     const proven_return& x = results[i];
     const bool ret = x.proven && x.status == return_status::returned;
-    const std::string k = parameter_text(kappa[i]);
+    const std::string k = decimal_parameter_text(kappa[i]);
     std::string reason = x.reason;
     for (char& c : reason)
       if (c == ',') c = ';';

@@ -127,7 +127,7 @@ void run_proven(const threshold_options& o, std::ostream& out) {
     const precision_scope<ball> scope(static_cast<unsigned>(t.digits));
     const std::string below = bracket_end_text(t.below, digits), above = bracket_end_text(t.above, digits);
     const auto [prefix, shared] = common_decimal_prefix(below, above);
-    const std::string r = parameter_text(grid[i]);
+    const std::string r = decimal_parameter_text(grid[i]);
     text += fmt::format("{},{},{},{},{},{},{}\n", r, prefix, shared, below, above, t.evaluations, t.proven ? 1 : 0);
     rs.push_back(grid[i].estimate());
     ks.push_back(static_cast<double>(t.below));

@@ -13,6 +13,9 @@ void write_hdf5(const std::string& path, const hdf5_diagram& d) {
   hdf5::write_dataset(file.id, "/phase", H5T_NATIVE_DOUBLE, grid, d.phase);
   hdf5::write_dataset(file.id, "/w", H5T_NATIVE_DOUBLE, grid, d.w);
   hdf5::write_dataset(file.id, "/event", H5T_NATIVE_INT8, grid, d.event);
+  if (!d.proven.empty()) {
+    hdf5::write_dataset(file.id, "/proven", H5T_NATIVE_INT8, {k, static_cast<hsize_t>(d.initial_conditions)}, d.proven);
+  }
   hdf5::write_attributes(file.id, d.attributes);
 }
 
@@ -27,6 +30,9 @@ hdf5_diagram read_hdf5(const std::string& path) {
   d.phase = hdf5::read_dataset<double>(file.id, "/phase", H5T_NATIVE_DOUBLE, dims);
   d.w = hdf5::read_dataset<double>(file.id, "/w", H5T_NATIVE_DOUBLE, dims);
   d.event = hdf5::read_dataset<std::int8_t>(file.id, "/event", H5T_NATIVE_INT8, dims);
+  if (H5Lexists(file.id, "/proven", H5P_DEFAULT) > 0) {
+    d.proven = hdf5::read_dataset<std::int8_t>(file.id, "/proven", H5T_NATIVE_INT8, dims);
+  }
   return d;
 }
 
