@@ -275,6 +275,11 @@ void run_return_map(const return_map_options& o, std::ostream& out) {
   cell_bar.finish();
   const map_counts n = count(m, s.kappa.size());
   if (figure_file) draw(o, s, m, n, *figure_file);
+  // The files first: one that fails then stops the run before standard output has any of it.
+  if (rows_file) {
+    rows_file->stream() << rows_csv(s, m);
+    rows_file->commit();
+  }
   if (hdf5) {
     if (!file->discarded()) write_hdf5(file->temporary_path(), hdf5_of(o, s, m));
   } else {
@@ -283,10 +288,6 @@ void run_return_map(const return_map_options& o, std::ostream& out) {
     sink << text;
   }
   if (file) file->commit();
-  if (rows_file) {
-    rows_file->stream() << rows_csv(s, m);
-    rows_file->commit();
-  }
   std::cerr << fmt::format(
       "return-map: {} r x {} kappa = {} cells: {} above kappa_hat(r) computed, {} proven ({} returned, {} no return "
       "within R_max = {}), {} undecided; {} below kappa_hat, {} at it; up to {} digits\n",

@@ -16,6 +16,7 @@ expect_error_saying "too many impacts" "more than the limit of 1e+08 on balls" "
 expect_error_saying "a figure of one row" "the map needs grids" "" return-map --r 0.8 --kappa 1.2:1.4:3 --plot "$tmp/m.png"
 expect_error "a figure that is no figure" "" return-map --r 0.8:0.9:2 --kappa 1.2:1.4:3 --plot "$tmp/m.jpg"
 expect_error "unwritable output" "" return-map --r 0.8 --kappa 1.5 --out /nonexistent/m.csv
+expect_error "rows on a full disk: nothing on standard output" "" return-map --r 0.8 --kappa 1.5 --max-impacts 10 --rows /dev/full
 [ ! -e "$tmp/m.png" ] && [ ! -e "$tmp/m.jpg" ] && pass || fail "the refused runs left files: $(ls -A "$tmp")"
 
 # r = 0.8: kappa_hat = 1.22346899414...; R = 13 at 1.3 and 43 at 1.4, with periods 4 and 15 (quad
