@@ -1,5 +1,7 @@
 // Throughput of P and P^-1 on the brute-force workload: r = 0.8, kappa = 1.1
-// and 1.8, consecutive impacts from (tau, w) = (0, 1), in each precision.
+// and 1.8, consecutive impacts from (tau, w) = (0, 1), in each precision, beside the unit
+// the targets are stated in: one dependent libm sincos (each call's argument made from the
+// last one's result, as the impacts of an orbit are), timed in the same run.
 //
 // The pure map P meets the accumulation points of chattering: velocities then
 // fall like r^n. Here the orbit is iterated as a plain floating-point iteration
@@ -8,6 +10,7 @@
 // would sit at a subnormal false fixed point for good.
 //
 // Run: build/bin/bench_impact_map   (Release build; docs/performance.md has the figures)
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -20,6 +23,31 @@ namespace {
 using namespace chatter;
 
 constexpr double r = 0.8;
+
+// A chain of libm sincos calls, each on an argument formed from the previous results.
+void dependent_sincos(benchmark::State& state) {
+  double x = 0.3;
+  for (auto _ : state) {
+    const double s = std::sin(x);
+    const double c = std::cos(x);  // GCC fuses the pair into one sincos call
+    x = 0.25 + 0.5 * (s * c);
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The same chain with chatter's sin(pi x), cos(pi x) in double (sin_cos_pi.hpp).
+void dependent_sin_cos_pi(benchmark::State& state) {
+  double x = 0.3;
+  for (auto _ : state) {
+    double s = 0;
+    double c = 0;
+    chatter::sin_cos_pi(x, s, c);
+    x = 0.25 + 0.5 * (s * c);
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
 
 // The forward orbit from (0, 1): each impact depends on the previous one.
 template <real_number Real>
@@ -54,8 +82,20 @@ void backward_of_orbit(benchmark::State& state) {
 
 constexpr std::int64_t million = 1000000;
 
+BENCHMARK(dependent_sincos);
+BENCHMARK(dependent_sin_cos_pi);
 BENCHMARK(forward_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(backward_of_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
+BENCHMARK(forward_orbit<long double>)
+    ->Args({1100, million})
+    ->Args({1800, million})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(backward_of_orbit<long double>)
+    ->Args({1100, million})
+    ->Args({1800, million})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(forward_orbit<quad>)
     ->Args({1100, million})
     ->Args({1800, million})

@@ -8,6 +8,8 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include "chatter/sin_cos_pi.hpp"
+
 namespace chatter {
 
 // Types whose precision is chosen at run time (MPFR with mpfr_float_backend<0>):
@@ -177,10 +179,17 @@ void sin_cos(const Real& x, Real& s, Real& c) {
   c = cos(x);
 }
 
-// sin and cos of pi x (a ball computes it without enclosing pi first).
+// sin and cos of pi x (a ball computes it without enclosing pi first; double reduces x exactly,
+// sin_cos_pi.hpp).
 template <real_number Real>
 void sin_cos_pi(const Real& x, Real& s, Real& c) {
   sin_cos(pi<Real>() * x, s, c);
+}
+
+// The same for |x| <= 1/4 (double skips the reduction there).
+template <real_number Real>
+void sin_cos_pi_small(const Real& x, Real& s, Real& c) {
+  sin_cos_pi(x, s, c);
 }
 
 }  // namespace chatter

@@ -14,13 +14,15 @@ accumulation_tally<double> tally(double kappa, zeno_policy policy, std::int64_t 
   return tally_accumulations(map, impact_state<double>{0, 1}, impacts);
 }
 
+// kappa = 1.3: the orbit from (0, 1) settles on the chattering cycle of the detachment orbit
+// (R = 13, period 4, proven: return-number --precision auto), one accumulation point per cycle.
 TEST(TallyAccumulations, CountsTheOrbitsOwnAccumulationSteps) {
-  const zeno_map<double> map(impact_map<double>(parameters<double>(1.8, 0.8)), zeno_policy::resolve);
+  const zeno_map<double> map(impact_map<double>(parameters<double>(1.3, 0.8)), zeno_policy::resolve);
   std::int64_t count = 0;
   iterate_periodic<double>(map, impact_state<double>{0, 1}, 3000, [&](std::int64_t, const step_result<double>& r) {
     count += r.what == event::accumulation ? 1 : 0;
   });
-  const accumulation_tally<double> t = tally(1.8, zeno_policy::resolve, 3000);
+  const accumulation_tally<double> t = tally(1.3, zeno_policy::resolve, 3000);
   EXPECT_EQ(t.impacts, 3000);
   EXPECT_EQ(t.accumulations, count);
   EXPECT_GT(t.accumulations, 1);  // the exact motion lifts off again after each one
@@ -40,7 +42,7 @@ TEST(TallyAccumulations, ThePureMapStopsAtTheFirst) {
 TEST(TallyAccumulations, CountsWhatTheGivenMapReports) {
   // The pure map P (forward_map) has no policy: it follows chattering impact by impact and
   // reports no accumulation point, where resolve meets several on the same orbit.
-  const impact_map<double> map(parameters<double>(1.8, 0.8));
+  const impact_map<double> map(parameters<double>(1.3, 0.8));
   const accumulation_tally<double> pure =
       tally_accumulations(forward_map<double>{map}, impact_state<double>{0.0, 1.0}, 3000);
   EXPECT_EQ(pure.accumulations, 0);

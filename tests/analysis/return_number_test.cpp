@@ -213,27 +213,23 @@ TEST(ReturnNumber, ReliabilityAtKappa14And18) {
   EXPECT_EQ(q.low.R, 43);
   EXPECT_EQ(q.high.R, 43);
   EXPECT_EQ(q.high.period, 15);
-  // kappa = 1.8: double's period is not what quad finds (737): unconverged. Which wrong value
-  // double gives depends on the last bits of the landing solver, so only that it is wrong is
-  // asserted.
+  // kappa = 1.8: the return (R = 147, period 156, proven at 1674 digits by return-number
+  // --precision auto) lies beyond what double and quad can follow; they part, unconverged. Which
+  // wrong values they give depends on the last bits of the landing solver, so only that is asserted.
   const return_number_result<double> e = return_number<double, quad>(1.8, 0.8, zeno_policy::resolve, 10000);
-  EXPECT_NE(e.low.period, 737);
   EXPECT_FALSE(e.converged);
-  EXPECT_EQ(follow_detachment_orbit(
-                zeno_map<quad>{impact_map<quad>{parameters<quad>(quad(1.8), quad(0.8))}, zeno_policy::resolve}, 10000)
-                .period,
-            737);
   EXPECT_THROW((return_number<quad, double>(quad(1.4), quad(0.8), zeno_policy::resolve, 10)), error);
 }
 
 TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
-  // kappa = 1.2357142857142858 has no return within 2e5 impacts in double (r = 0.8): the low
+  // kappa = 1.25 (r = 0.8) has no return in double: its detachment orbit settles on a periodic
+  // orbit within 1000 impacts (chatter orbit --tau 0.64758 --w 0 gives the same state after 1000
+  // and 400000 impacts), where the exact one returns after 112 (proven, docs/results.md). The low
   // orbit runs to R_max and reports at every 2^16 impacts; its result does not depend on it.
   std::vector<double> reported;
-  const return_number_result<double> a = return_number<double, long double>(
-      1.2357142857142858, 0.8, zeno_policy::resolve, 200000, [&](double f) { reported.push_back(f); });
-  const return_number_result<double> b =
-      return_number<double, long double>(1.2357142857142858, 0.8, zeno_policy::resolve, 200000);
+  const return_number_result<double> a = return_number<double, long double>(1.25, 0.8, zeno_policy::resolve, 200000,
+                                                                            [&](double f) { reported.push_back(f); });
+  const return_number_result<double> b = return_number<double, long double>(1.25, 0.8, zeno_policy::resolve, 200000);
   EXPECT_EQ(a.low.status, return_status::no_return);
   EXPECT_EQ(b.low.status, a.low.status);
   EXPECT_EQ(b.agreed, a.agreed);

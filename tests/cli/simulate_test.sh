@@ -30,8 +30,11 @@ n_con=$(grep -c ',contact,' "$tmp/mi.csv")
 
 expect_error "simulate kappa and amplitude" "" simulate --kappa 1.4 --amplitude 0.01 --g 9.81 --omega 50 --r 0.8 --t-end 5
 expect_error "simulate amplitude without omega" "" simulate --amplitude 0.01 --g 9.81 --r 0.8 --t-end 5
-a1=$("$chatter" simulate --amplitude 0.0054936 --g 9.81 --omega 50 --r 0.8 --t-end 30 --summary)
-a2=$("$chatter" simulate --kappa 1.4 --r 0.8 --t-end 30 --summary)
+# Up to the first chattering episode (t = 10): from there the count of impacts before an
+# accumulation point depends on the last bits of kappa, and 0.0054936 * 50^2 / 9.81 is 1.4 only
+# to 15 digits.
+a1=$("$chatter" simulate --amplitude 0.0054936 --g 9.81 --omega 50 --r 0.8 --t-end 10 --summary)
+a2=$("$chatter" simulate --kappa 1.4 --r 0.8 --t-end 10 --summary)
 [ "$a1" = "$a2" ] && pass || fail "amplitude 0.0054936 m at 50 rad/s is kappa 1.4: $a1 / $a2"
 
 # --intervals: the times between the accumulation points or contact phases of the --impacts file.

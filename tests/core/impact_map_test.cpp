@@ -200,28 +200,31 @@ TEST(ImpactMap, BackwardFromALiftOffPhaseFindsTheGrazingFlight) {
 // Found by fuzz/fuzz_impact_map.cpp: from a phase with cos 2 pi tau < 0 a large kappa throws the
 // ball up for about kappa / pi periods even from w = 1. A far-flight bound that takes the worst
 // case cos = 1 never lets the walk jump: two evaluations per period (51 million at kappa = 1e8,
-// 1.3 s; hours at 1e12, where an int count overflows). The landings are the walk's.
+// 1.3 s; hours at 1e12, where an int count overflows). The landings are checked against mpfr50.
 TEST(ImpactMap, AFarFlightOfALargeKappaJumpsOverItsPieces) {
   struct far_case {
     double kappa;
-    impact_state<double> next, back;  // P(0.6, 1) and P^-1 of that, as the walk found them
+    impact_state<double> next;  // P(0.6, 1) from the double nearest 0.6 (chatter map --precision mpfr50)
+    double spread;              // relative: the landing phase, s periods on, is rounded to eps s
   };
-  // The way back misses (0.6, 1): a flight of s periods moves its landing by about
-  // kappa s / w per unit of start phase, and the start phase is rounded to eps s.
-  for (const far_case& c :
-       {far_case{1e4, {2576.7071080208443, 1711.7631600202353}, {0.59999500255071325, 0.94126272454921045}},
-        far_case{1e8, {25751812.480140757, 28667659.844678834}, {0.72594045475125313, 20958209.542726576}}}) {
+  for (const far_case& c : {far_case{1e4, {2576.7071080208441, 1711.7631600209580}, 1e-11},
+                            far_case{1e8, {25751812.480140753, 28667659.822073486}, 1e-9}}) {
     const impact_map<double> map(parameters<double>(c.kappa, 0.5));
     const step_result<double> f = map.forward({0.6, 1.0});
     EXPECT_EQ(f.what, event::flight);
     EXPECT_NEAR(f.state.tau, c.next.tau, 4 * eps * c.next.tau) << c.kappa;
-    EXPECT_NEAR(f.state.w, c.next.w, 1e-12 * c.next.w) << c.kappa;
+    EXPECT_NEAR(f.state.w, c.next.w, c.spread * c.next.w) << c.kappa;
     EXPECT_LT(f.evaluations, 20) << c.kappa;
-    const step_result<double> b = map.backward(c.next);
+    // The way back is far worse conditioned: a flight of s periods moves its landing by about
+    // kappa s / w per unit of start phase, and the start phase is rounded to eps s. It must still
+    // be one flight of few evaluations, and at kappa = 1e4 come back near (0.6, 1).
+    const step_result<double> b = map.backward(f.state);
     EXPECT_EQ(b.what, event::flight);
-    EXPECT_NEAR(b.state.tau, c.back.tau, 1e-12) << c.kappa;
-    EXPECT_NEAR(b.state.w, c.back.w, 1e-12 * c.back.w) << c.kappa;
     EXPECT_LT(b.evaluations, 20) << c.kappa;
+    if (c.kappa == 1e4) {
+      EXPECT_NEAR(b.state.tau, 0.6, 1e-5);
+      EXPECT_NEAR(b.state.w, 1.0, 0.1);
+    }
   }
   const impact_map<double> huge(parameters<double>(1e12, 0.5));
   EXPECT_LT(huge.forward({0.6, 1.0}).evaluations, 20);

@@ -28,18 +28,21 @@ TEST(Motion, ARunBeyondItsSegmentBudgetIsRefusedAsItReachesIt) {
   EXPECT_LT(enough.segments().size(), 1000U);
 }
 
+// kappa = 1.3, from rest: the ball lifts off at tau_D, and the detachment orbit comes back to
+// chattering after R = 13 impacts and then every 4 periods (proven: return-number --precision
+// auto), with an accumulation point and a contact phase each time.
 TEST(Motion, TouchesTheTableExactlyAtTheImpactsAndNeverBelow) {
-  const parameters<double> p(1.8, 0.8);
+  const parameters<double> p(1.3, 0.8);
   const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
   motion<double> m{p};
   std::vector<double> impacts;
   const simulation_counts<double> c =
-      simulate_events(m, z, 0.0, 0.0, 1.0, 400.0, [&](const impact_state<double>&, const step_result<double>& s) {
+      simulate_events(m, z, 0.0, 0.0, 0.0, 100.0, [&](const impact_state<double>&, const step_result<double>& s) {
         if (s.what == event::flight) impacts.push_back(s.state.tau);
       });
   EXPECT_GT(c.impacts, 100);
   EXPECT_GT(c.accumulations, 0);
-  EXPECT_GE(m.end(), 400.0);
+  EXPECT_GE(m.end(), 100.0);
   for (const motion_segment<double>& s : m.segments()) {
     const motion_sample<double> end = m.at(s, s.t1);
     EXPECT_NEAR(end.gap, 0.0, 1e-12);  // every segment ends on the table

@@ -27,7 +27,8 @@ struct flight_constants {
         sqrt_kappa_over_pi(sqrt_of(kappa_) / chatter::pi<Real>()),
         four_pi_sq(4 * chatter::pi<Real>() * chatter::pi<Real>()),
         taylor_step_limit(root6(epsilon<Real>()) / (4 * chatter::pi<Real>())),
-        cancellation_floor(1024 * epsilon<Real>() * (1 + kappa_)) {}
+        cancellation_floor(1024 * epsilon<Real>() * (1 + kappa_)),
+        short_flight_velocity(Real(1) / (4 * chatter::pi<Real>())) {}
 
   Real kappa;
   Real pi;
@@ -36,8 +37,9 @@ struct flight_constants {
   Real kappa_over_two_pi_sq;
   Real sqrt_kappa_over_pi;
   Real four_pi_sq;
-  Real taylor_step_limit;   // steps d with |2 pi d| < eps^(1/6) / 2
-  Real cancellation_floor;  // 2^10 eps (1 + kappa): the rounding noise of xi / s, per unit s
+  Real taylor_step_limit;      // steps d with |2 pi d| < eps^(1/6) / 2
+  Real cancellation_floor;     // 2^10 eps (1 + kappa): the rounding noise of xi / s, per unit s
+  Real short_flight_velocity;  // 1 / (4 pi): flights with v / c(tau) below it count as short
 
  private:
   static Real sqrt_of(const Real& x) {
@@ -180,6 +182,53 @@ class flight {
   // Taylor step to d^4 is exact up to a d^5 term, which is below the type's
   // epsilon wherever it is used (|2 pi d| < eps^(1/6) / 2); larger steps take the
   // closed form with a sincos.
+  // Whether the evaluation at p.s + d may be carried from p by near() instead of made anew: where
+  // both ends lie in the direct form's range (2 pi s >= 1/2), whose xi loses nothing to
+  // cancellation or underflow (below it at() keeps xi / s as the primary quantity), by a Taylor
+  // step (|2 pi d| < eps^(1/6) / 2) or a rotation by 2 pi d (|d| <= 1/8).
+  bool near_enough(const flight_point<Real>& p, const Real& d) const {
+    using std::abs;
+    const Real end = d < Real(0) ? Real(p.s + d) : p.s;
+    return k_->two_pi * end >= Real(0.5) && abs(d) <= Real(0.125);
+  }
+
+  // The evaluation at p.s + d (near_enough) from the evaluation p: a root search's steps after
+  // its first need no sincos of the whole flight time. Not for enclosures, whose evaluations
+  // must enclose.
+  flight_point<Real> near(const flight_point<Real>& p, const Real& d) const {
+    using std::abs;
+    flight_point<Real> q;
+    q.s = p.s + d;
+    if (abs(d) < k_->taylor_step_limit) {
+      // Taylor to d^5 (see velocity_after).
+      const Real fourth = -k_->four_pi_sq * (p.acceleration + 2);
+      const Real fifth = -k_->four_pi_sq * p.jerk;
+      const Real sixth = -k_->four_pi_sq * fourth;
+      q.gap = p.gap +
+              d * (p.velocity + d * (p.acceleration / 2 + d * (p.jerk / 6 + d * (fourth / 24 + d * (fifth / 120)))));
+      q.velocity = velocity_after(p, d);
+      q.acceleration = p.acceleration + d * (p.jerk + d * (fourth / 2 + d * (fifth / 6)));
+      q.jerk = p.jerk + d * (fourth + d * (fifth / 2 + d * (sixth / 6)));
+    } else {
+      // xi = Q + K2 sin(phi), Q a parabola with leading coefficient -1, phi = theta + 2 pi s: the
+      // sinusoid turns by 2 pi d, the parabola moves exactly.
+      Real sin_d;
+      Real cos_d;
+      sin_cos_pi_small(Real(2 * d), sin_d, cos_d);
+      const Real versine_d = 1 - cos_d;
+      const Real kappa_sin = -(p.acceleration / 2 + 1);              // kappa sin(phi) at p
+      const Real kappa_cos = -p.jerk / (2 * k_->two_pi);             // kappa cos(phi) at p
+      const Real rise = kappa_cos * sin_d - kappa_sin * versine_d;   // kappa (sin(phi + 2 pi d) - sin(phi))
+      const Real turn = -kappa_cos * versine_d - kappa_sin * sin_d;  // kappa (cos(phi + 2 pi d) - cos(phi))
+      q.gap = p.gap + d * (p.velocity - kappa_cos / k_->pi - d) + rise / (k_->pi * k_->two_pi);
+      q.velocity = p.velocity - 2 * d + turn / k_->pi;
+      q.acceleration = p.acceleration - 2 * rise;
+      q.jerk = p.jerk - 2 * k_->two_pi * turn;
+    }
+    q.gap_rate = (q.gap - gap0_) / q.s;
+    return q;
+  }
+
   Real velocity_after(const flight_point<Real>& p, const Real& d) const {
     using std::abs;
     if (abs(d) < k_->taylor_step_limit) {
@@ -193,6 +242,45 @@ class flight {
     const Real kappa_sin = -(p.acceleration / 2 + 1);   // kappa sin 2 pi (tau + s)
     const Real kappa_cos = -p.jerk / (2 * k_->two_pi);  // kappa cos 2 pi (tau + s)
     return p.velocity - 2 * d + (kappa_cos * (cos_y - 1) - kappa_sin * sin_y) / k_->pi;
+  }
+
+  // An estimate of the first landing of a short flight from an impact that starts concave
+  // (c(tau) > 0): the root of the Taylor polynomial of xi(s) / s at 0 of degree 6, by Newton's
+  // method from v / c(tau). Its coefficients are xi^(k+1)(0) / (k+1)!, and the derivatives follow
+  // from xi''(0) = -2 c(tau), xi'''(0) = -4 pi kappa cos(theta) and xi^(n+2) = -4 pi^2 xi^(n)
+  // (n >= 3; xi'''' = -4 pi^2 (xi'' + 2)). Its error grows like (2 pi s)^7 / 7!: about 1e-7 of s
+  // at s = 0.05, where Halley's step from it meets the root to double precision at once. 0 where
+  // there is no such estimate (c(tau) <= 0, or the polynomial's root not near v / c(tau)).
+  Real short_flight_estimate() const {
+    using std::abs;
+    auto point = [](const Real& x) { return point_estimate(x); };
+    const Real c0 = point(c0_);
+    if (!(c0 > Real(0)) || !(v_ > Real(0))) return Real(0);
+    const Real four_pi_sq = point(k_->four_pi_sq);
+    const Real d2 = point(Real(-2 * c0));
+    const Real d3 = point(Real(-2 * k_->two_pi * k_->kappa * cos0_));
+    const Real d4 = point(Real(-four_pi_sq * (d2 + 2)));
+    const Real d5 = point(Real(-four_pi_sq * d3));
+    const Real d6 = point(Real(-four_pi_sq * d4));
+    const Real d7 = point(Real(-four_pi_sq * d5));
+    // g(s) = g0 + s (g1 + s (g2 + ...)), g_k = xi^(k+1)(0) / (k+1)!
+    const Real g0 = point(v_);
+    const Real g1 = d2 / 2;
+    const Real g2 = d3 / 6;
+    const Real g3 = d4 / 24;
+    const Real g4 = d5 / 120;
+    const Real g5 = d6 / 720;
+    const Real g6 = d7 / 5040;
+    Real s = g0 / c0;
+    for (int i = 0; i < 4; ++i) {
+      const Real g = g0 + s * (g1 + s * (g2 + s * (g3 + s * (g4 + s * (g5 + s * g6)))));
+      const Real dg = g1 + s * (2 * g2 + s * (3 * g3 + s * (4 * g4 + s * (5 * g5 + s * 6 * g6))));
+      if (!(dg < Real(0))) return Real(0);
+      const Real next = s - g / dg;
+      if (!(next > s / 2 && next < 2 * s)) return Real(0);
+      s = next;
+    }
+    return s;
   }
 
   // The flight is over by this time: xi(s) <= xi(0) + v s - s^2 + kappa s / pi + kappa / pi^2,

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "chatter/error.hpp"
 #include "chatter/model/departure.hpp"
@@ -45,36 +46,71 @@ struct landing {
 
 namespace detail {
 
+// What the solver sees of the flight at x: xi and its derivatives, or on the first piece
+// (from_start) those of g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s,
+// g''' = (xi''' - 3 g'') / s. xi'''' = -4 pi^2 (xi'' + 2) (flight.hpp) bounds the drift of the
+// second and third derivatives over a step. slope_only: value and slope, where Newton's step and
+// its proof need no more.
+template <real_number Real>
+newton_sample<Real> landing_sample(const flight<Real>& f, const flight_point<Real>& p, const Real& x, bool from_start,
+                                   bool slope_only = false) {
+  auto fourth = [&] { return Real(-f.constants().four_pi_sq * (p.acceleration + 2)); };
+  if (from_start) {
+    // 1 / s overflows for s below 1 / max (subnormal flight times in double): then divide, or
+    // g' is infinite, Newton's step zero, and the first point tried passes for the root.
+    const Real inverse = Real(1) / x;
+    const bool finite_inverse = is_finite(inverse);
+    auto over_s = [&](const Real& v) { return finite_inverse ? Real(v * inverse) : Real(v / x); };
+    const Real slope = over_s(p.velocity - p.gap_rate);
+    if (slope_only) return newton_sample<Real>{p.gap_rate, slope};
+    const Real curvature = over_s(p.acceleration - 2 * slope);
+    const Real third = over_s(p.jerk - 3 * curvature);
+    return newton_sample<Real>{p.gap_rate, slope, curvature, third, false, over_s(fourth() - 4 * third)};
+  }
+  return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk, false, fourth()};
+}
+
+// Floating point: the evaluations of a landing search. Each is carried from the last full one
+// where that lies within a Taylor step (flight::near), so the last steps of a converging search
+// need no sincos; `full` counts the others.
+template <real_number Real>
+struct landing_evaluations {
+  const flight<Real>& f;
+  bool from_start;
+  flight_point<Real> full_one{};  // the last full evaluation
+  flight_point<Real> last{};      // the last evaluation, full or carried
+  int full = 0;
+
+  newton_sample<Real> operator()(const Real& x) {
+    if (f.near_enough(full_one, Real(x - full_one.s))) {
+      last = f.near(full_one, Real(x - full_one.s));
+    } else {
+      last = full_one = f.at(x);
+      ++full;
+    }
+    return landing_sample(f, last, x, from_start);
+  }
+
+  // The landing at the root r that the search converged to. The root lies within a converged
+  // step of the last evaluation: carrying xi' over that step is as accurate as a new evaluation.
+  landing<Real> at_root(const root_bracket<Real>& r, int evaluations) const {
+    Real v = f.velocity_after(last, Real(r.root - last.s));
+    if (v > Real(0)) v = Real(0);
+    return {r.root, v, false, evaluations + full};
+  }
+};
+
 // Root of xi in (lo, hi] given xi > 0 just after lo and xi(hi) <= 0, the only one there. On the
 // first piece (from_start) it solves xi(s)/s = 0 on (0, hi], which removes the trivial root; lo
 // then only bounds the search.
 template <real_number Real>
 landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
                             const tolerance<Real>& tol, int evaluations) {
-  // xi'''' = -4 pi^2 (xi'' + 2) (flight.hpp), which bounds the drift of xi'' and xi''' over a step.
-  auto fourth = [&](const flight_point<Real>& p) { return Real(-f.constants().four_pi_sq * (p.acceleration + 2)); };
-  // Value and slope only, where Newton's step and its proof need no more.
   auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
-    if (from_start) {  // g = xi / s: g' = (xi' - g) / s, g'' = (xi'' - 2 g') / s, g''' = (xi''' - 3 g'') / s
-      // 1 / s overflows for s below 1 / max (subnormal flight times in double): then divide, or
-      // g' is infinite, Newton's step zero, and the first point tried passes for the root.
-      const Real inverse = Real(1) / x;
-      const bool finite_inverse = is_finite(inverse);
-      auto over_s = [&](const Real& v) { return finite_inverse ? Real(v * inverse) : Real(v / x); };
-      const Real slope = over_s(p.velocity - p.gap_rate);
-      if (slope_only) return newton_sample<Real>{p.gap_rate, slope};
-      const Real curvature = over_s(p.acceleration - 2 * slope);
-      const Real third = over_s(p.jerk - 3 * curvature);
-      return newton_sample<Real>{p.gap_rate, slope, curvature, third, false, over_s(fourth(p) - 4 * third)};
-    }
-    return newton_sample<Real>{p.gap, p.velocity, p.acceleration, p.jerk, false, fourth(p)};
-  };
-  flight_point<Real> last{};
-  auto evaluate = [&](const Real& x) {
-    last = f.at(x);
-    return sample(last, x);
+    return landing_sample(f, p, x, from_start, slope_only);
   };
   if constexpr (is_enclosure_v<Real>) {
+    auto evaluate = [&](const Real& x) { return sample(f.at(x), x); };
     const Real piece_start = from_start ? Real(0) : lo;
     // The proof from an estimate m, and xi' at the root by the mean value form h(m) + h'(X) (root - m)
     // of h = xi' - xi / s (flight_point::root_velocity), h' = xi'' - h / s. The estimate needs only
@@ -139,13 +175,25 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
     const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tolerance<Real>(target));
     return prove_from(point_estimate(r.root), r.evaluations);
   }
-  const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tol);
+  landing_evaluations<Real> search{f, from_start};
+  const root_bracket<Real> r = bracketed_newton(search, lo, hi, guess, tol);
   if (!r.converged()) throw error("internal: the landing search spent its evaluations without converging");
-  // The root lies within a converged step of the last evaluation: carrying xi'
-  // over that step is as accurate as a new evaluation, and cheaper.
-  Real v = f.velocity_after(last, Real(r.root - last.s));
-  if (v > Real(0)) v = Real(0);
-  return {r.root, v, false, evaluations + r.evaluations};
+  return search.at_root(r, evaluations);
+}
+
+// Floating point: the root of a short flight on its concave first piece (0, hi] without first
+// looking at hi, from an estimate well inside it. g = xi / s decreases there (xi is concave and
+// xi(0) = 0), so a point with g <= 0 puts the piece's only root before it, and a root converged
+// to from the left is the piece's root when it lies clear of hi. Otherwise (the flight lands
+// later) there is no landing, and `evaluations` counts what was spent.
+template <real_number Real>
+std::optional<landing<Real>> short_landing(const flight<Real>& f, const Real& lo, const Real& hi, const Real& guess,
+                                           const tolerance<Real>& tol, int& evaluations) {
+  landing_evaluations<Real> search{f, true};
+  const root_bracket<Real> r = bracketed_newton(search, lo, hi, guess, tol);
+  if (r.converged() && (r.hi < hi || r.root < hi - hi / 1024)) return search.at_root(r, evaluations);
+  evaluations += search.full;
+  return std::nullopt;
 }
 
 // A starting point for the root in (a, b) from what the ends already tell: one
@@ -197,31 +245,34 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   };
   bool concave = pieces.single_piece || pieces.starts_concave;
   Real b = pieces.single_piece ? s_end : pieces.first_end;
-  // High above the table xi(s) >= gap0 + s (v - (kappa / pi) cos theta - s) - kappa / pi^2 > 0 for
-  // s in (far_lo, far_hi), theta the start phase: the walk may jump over every piece there (a
-  // backward orbit gains a factor 1 / r in velocity per impact, so its flights soon span thousands
-  // of periods; a ball dropped from high up falls for sqrt(gap0) periods). The drift term keeps its
-  // sign: with cos theta < 0 and a large kappa the ball rises for about kappa / pi periods even
-  // from w = 0, and the worst case cos theta = 1 would walk all those pieces.
+  // Above the table xi(s) >= gap0 + s (p - s) - K2 (1 + sin theta) > 0 for s in (far_lo, far_hi),
+  // with p = v - (kappa / pi) cos theta, K2 = kappa / (2 pi^2) and theta the start phase
+  // (xi = gap0 + s (p - s) + K2 (sin(theta + 2 pi s) - sin theta)): the walk may jump over every
+  // piece there. A flight of two or three periods then walks only its last pieces; a backward
+  // orbit, which gains a factor 1 / r in velocity per impact, has flights of thousands of periods;
+  // a ball dropped from high up falls for sqrt(gap0) periods. The drift term keeps its sign: with
+  // cos theta < 0 and a large kappa the ball rises for about kappa / pi periods even from w = 0.
   Real far_lo(0);
   Real far_hi(0);
   {
     using std::sqrt;
-    const Real p = v0 - f.constants().kappa_over_pi * f.cos_start();
-    if (p > Real(8) || gap_a > Real(16)) {
-      const Real disc = p * p + 4 * (gap_a - 2 * f.constants().kappa_over_two_pi_sq);
-      if (disc > Real(0)) {
-        far_lo = max(Real(0), Real((p - sqrt(disc)) / 2));
-        far_hi = (p + sqrt(disc)) / 2;
-      }
+    const flight_constants<Real>& k = f.constants();
+    const Real p = v0 - k.kappa_over_pi * f.cos_start();
+    const Real disc = p * p + 4 * (gap_a - k.kappa_over_two_pi_sq * (1 + f.sin_start()));
+    // Balls look for a jump only in far flights: each comparison on the way is a decision, which
+    // a wide ball may leave open, and an undecided step costs a climb in precision.
+    const bool worth_it = !is_enclosure_v<Real> || certainly_greater(p, Real(8)) || certainly_greater(gap_a, Real(16));
+    if (worth_it && certainly_greater(disc, Real(0))) {
+      far_lo = max(Real(0), Real((p - sqrt(disc)) / 2));
+      far_hi = (p + sqrt(disc)) / 2;
     }
   }
   // Every piece is one evaluation; a flight that would need more than this many (it spans more
   // periods than the jump above can skip) ends in an error instead of a walk without end.
   constexpr std::int64_t max_pieces = 10000000;
   std::int64_t pieces_walked = 0;
-  // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
-  auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
+  // A lower end for the root in (0, b] of a concave first piece.
+  auto first_piece_lo = [&](const Real& b_) {
     // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
     Real lo = min(point_estimate(Real(v0 / (1 + kappa))), point_estimate(Real(b_ / 2)));
     if constexpr (std::numeric_limits<Real>::has_denorm == std::denorm_present) {
@@ -229,10 +280,30 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       // its way down from b: hundreds of steps, and no root (w = 4.9e-324 would land after 4e-96).
       if (!(lo > Real(0))) lo = std::numeric_limits<Real>::denorm_min();
     }
-    const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
-    const Real guess = c0 > Real(0) ? Real(v0 / c0) : fallback_guess;
-    return detail::solve_landing(f, lo, b_, true, guess, tol, evaluations);
+    return lo;
   };
+  // Flights shorter than about 1 / (4 pi) periods (v / c(tau) is the parabola's landing): there
+  // the Taylor estimate is all but the root.
+  const Real short_estimate =
+      from_impact && concave && v0 < f.constants().short_flight_velocity * (1 + kappa * f.sin_start())
+          ? f.short_flight_estimate()
+          : Real(0);
+  // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
+  auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
+    Real guess = short_estimate;
+    if (!(guess > Real(0) && guess < b_)) {
+      const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
+      guess = c0 > Real(0) ? Real(v0 / c0) : fallback_guess;
+    }
+    return detail::solve_landing(f, first_piece_lo(b_), b_, true, guess, tol, evaluations);
+  };
+  // A short flight (chattering) lands well inside its first piece: solved without looking at the
+  // piece's end first. Enclosures prove the root inside a piece whose ends they have decided.
+  if constexpr (!is_enclosure_v<Real>) {
+    if (!pieces.single_piece && short_estimate > Real(0) && short_estimate < b / 2) {
+      if (auto l = detail::short_landing(f, first_piece_lo(b), b, short_estimate, tol, evaluations)) return *l;
+    }
+  }
   for (;;) {
     // A single piece (kappa <= 1) ends at s_end itself: b is that ball, which a ball comparison
     // could not tell from itself.
@@ -339,8 +410,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     if (last_piece) {
       throw error("internal: no landing found before the flight's duration bound");
     }
-    if (a >= far_lo && far_hi - a > Real(4)) {
-      // Jump to the last piece end below far_hi: nothing in between can be a root.
+    if (certainly_greater(a, far_lo) && certainly_greater(far_hi, a)) {
+      // Jump to the last piece end below far_hi, if that skips a piece: nothing in between can be
+      // a root.
       using std::floor;
       const Real room = point_estimate(Real(far_hi - pieces.first_end));
       Real m_even = floor(room);
@@ -350,7 +422,8 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       const bool jump_odd = piece_end(m_odd, true) > piece_end(m_even, false);
       const Real m_jump = jump_odd ? m_odd : m_even;
       const Real b_jump = piece_end(m_jump, jump_odd);
-      if (b_jump > a) {
+      const Real next_end = odd ? piece_end(Real(m + 1), false) : piece_end(m, true);
+      if (certainly_greater(b_jump, next_end)) {
         const bool ends_concave = jump_odd != pieces.starts_concave;
         const flight_point<Real> fj = f.at_known_phase(
             b_jump, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);

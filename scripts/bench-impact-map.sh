@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# The serial impact map against its targets, in the units they are stated in:
+#  1. instructions per impact of P (callgrind) as the targets define them:
+#     `chatter orbit --kappa K --r 0.8 --tau 0 --w 1 -n 100000 --summary` minus the same with
+#     `-n 1`, at kappa = 1.1 and 1.8;
+#  2. instructions per impact of P and P^-1 on the benchmarks' workloads in every precision
+#     (build/bin/impact_counts under callgrind: counts, not seconds, so the machine's load does not
+#     enter);
+#  3. impacts per second of the same workloads (build/bin/bench_impact_map, bench_ball_map), each
+#     as a multiple of one dependent sincos timed in the same run: libm's in double for the
+#     floating-point types, Arb's at the same precision for the balls.
+# Needs a Release build with the benchmarks. Run: scripts/bench-impact-map.sh [BUILD_DIR]
+# (about 10 minutes, most of it callgrind).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+chatter=$build/bin/chatter
+counts=$build/bin/impact_counts
+bench=$build/bin/bench_impact_map
+ball_bench=$build/bin/bench_ball_map
+for tool in "$chatter" "$counts" "$bench" "$ball_bench"; do
+  [ -x "$tool" ] || { echo "error: $tool not built (cmake --build $build)" >&2; exit 2; }
+done
+command -v valgrind >/dev/null || { echo "error: valgrind not found (apt-get install valgrind)" >&2; exit 2; }
+
+instructions() {
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null | awk '/Collected/ { print $4 }'
+}
+
+echo "## Instructions per impact of P, chatter orbit (zeno resolve)"
+impacts=100000
+for kappa in 1.1 1.8; do
+  one=$(instructions "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n 1 --summary)
+  many=$(instructions "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n "$impacts" --summary)
+  echo "kappa = $kappa: $(((many - one) / (impacts - 1)))"
+done
+
+echo "## Instructions per impact, benchmark workloads (impact_counts)"
+# type, impacts counted (fewer where an impact costs more), kappas
+while read -r type n kappas; do
+  for kappa in $kappas; do
+    none=$(instructions "$counts" "$type" forward "$kappa" 0)
+    forward=$(instructions "$counts" "$type" forward "$kappa" "$n")
+    backward=$(instructions "$counts" "$type" backward "$kappa" "$n")
+    echo "$type, kappa = $kappa: P $(((forward - none) / n)), P^-1 $(((backward - forward) / n))"
+  done
+done <<'TYPES'
+double 100000 1.1 1.8
+long-double 20000 1.1 1.8
+quad 2000 1.1 1.8
+mpfr50 2000 1.1 1.8
+ball100 20 1.8
+ball1000 20 1.8
+TYPES
+
+echo "## Impacts per second, and time per impact in dependent sincos"
+json=$(mktemp)
+ball_json=$(mktemp)
+trap 'rm -f "$json" "$ball_json"' EXIT
+"$bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=json >"$json" 2>/dev/null
+"$ball_bench" --benchmark_format=json >"$ball_json" 2>/dev/null
+python3 - "$json" "$ball_json" <<'PY'
+import json, sys
+def runs(path):
+    out = {}
+    for b in json.load(open(path))["benchmarks"]:
+        if b.get("aggregate_name", "median") == "median":
+            out[b["run_name"]] = b
+    return out
+floating, balls = runs(sys.argv[1]), runs(sys.argv[2])
+sincos = 1.0 / floating["dependent_sincos"]["items_per_second"]
+print(f"one dependent libm sincos: {sincos * 1e9:.1f} ns; chatter's sin_cos_pi: "
+      f"{1e9 / floating['dependent_sin_cos_pi']['items_per_second']:.1f} ns (medians of 3)")
+for name, b in floating.items():
+    if name.startswith("dependent"):
+        continue
+    per = 1.0 / b["items_per_second"]
+    print(f"{name}: {b['items_per_second']:.4g} impacts/s = {per / sincos:.2f} sincos")
+for digits in (100, 1000):
+    impact = balls[f"ball_impacts/{digits}"]
+    arb = balls[f"ball_sin_cos/{digits}"]
+    per = 1.0 / impact["items_per_second"]
+    one = arb["real_time"] * {"us": 1e-6, "ns": 1e-9, "ms": 1e-3}[arb["time_unit"]]
+    print(f"ball, {digits} digits: {impact['items_per_second']:.4g} impacts/s = {per / one:.2f} Arb sin_cos")
+PY
