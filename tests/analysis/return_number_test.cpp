@@ -222,14 +222,15 @@ TEST(ReturnNumber, ReliabilityAtKappa14And18) {
 }
 
 TEST(ReturnNumber, ReportsProgressThroughBothOrbits) {
-  // kappa = 1.25 (r = 0.8) has no return in double: its detachment orbit settles on a periodic
-  // orbit within 1000 impacts (chatter orbit --tau 0.64758 --w 0 gives the same state after 1000
-  // and 400000 impacts), where the exact one returns after 112 (proven, docs/results.md). The low
-  // orbit runs to R_max and reports at every 2^16 impacts; its result does not depend on it.
+  // kappa = 1.24 (r = 0.8) has no return: none within 2000 impacts, proven (return-number
+  // --precision auto --max-impacts 2000), and in double the detachment orbit settles on a periodic
+  // orbit within 1000 impacts (chatter orbit --tau 0.6495 --w 0 gives the same state after 1000 and
+  // 400000 impacts). The low orbit runs to R_max and reports at every 2^16 impacts; its result does
+  // not depend on it.
   std::vector<double> reported;
-  const return_number_result<double> a = return_number<double, long double>(1.25, 0.8, zeno_policy::resolve, 200000,
+  const return_number_result<double> a = return_number<double, long double>(1.24, 0.8, zeno_policy::resolve, 200000,
                                                                             [&](double f) { reported.push_back(f); });
-  const return_number_result<double> b = return_number<double, long double>(1.25, 0.8, zeno_policy::resolve, 200000);
+  const return_number_result<double> b = return_number<double, long double>(1.24, 0.8, zeno_policy::resolve, 200000);
   EXPECT_EQ(a.low.status, return_status::no_return);
   EXPECT_EQ(b.low.status, a.low.status);
   EXPECT_EQ(b.agreed, a.agreed);

@@ -21,7 +21,7 @@ if command -v script >/dev/null; then
   script -qc "$long_map <$tmp/states.csv >/dev/null" /dev/null | tr '\r' '\n' >"$tmp/tty"
   grep -q '^map \[#*.*/80000' "$tmp/tty" && pass || fail "map on a terminal: $(head -c 300 "$tmp/tty")"
   # One kappa or one r: progress within its orbits or its bisection.
-  script -qc "$chatter return-number --kappa 1.25 --r 0.8 --max-impacts 10000000 --precision double,long-double >/dev/null" \
+  script -qc "$chatter return-number --kappa 1.24 --r 0.8 --max-impacts 10000000 --precision double,long-double >/dev/null" \
     /dev/null | tr '\r' '\n' >"$tmp/tty"
   grep -q '^return-number \[#*.*[1-9][0-9]*%' "$tmp/tty" && pass || fail "return-number, one kappa, on a terminal: $(head -c 300 "$tmp/tty")"
   script -qc "$chatter threshold --r 0.95 --precision quad >/dev/null" /dev/null | tr '\r' '\n' >"$tmp/tty"

@@ -196,26 +196,40 @@ std::optional<landing<Real>> short_landing(const flight<Real>& f, const Real& lo
   return std::nullopt;
 }
 
-// A starting point for the root in (a, b) from what the ends already tell: one
-// Newton step on the cubic Hermite interpolant of xi (values and slopes at a
-// and b) from the tangent root at b. More steps cost more than the evaluations
-// they save (measured: bench_impact_map). The solver's bracket keeps it safe.
+// A starting point for the root in (a, b) from what the ends already tell: the values, slopes and
+// second derivatives of xi there (the second derivatives vanish at a piece's ends, the zeros of
+// c), through their quintic Hermite interpolant, solved by Newton's method from the tangent root
+// at b. On a concave piece that converges from the right; three steps reach the interpolant's own
+// accuracy, about 2e-3 of a period on the long flights of kappa = 1.1 (the cubic through values
+// and slopes alone: 1.5e-2), from where Halley's step lands within 1e-7 and the next one meets the
+// root. The solver's bracket keeps it safe.
 template <real_number Real>
-Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, const Real& b, const Real& gap_b,
-                   const Real& velocity_b) {
+Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, const Real& curvature_a, const Real& b,
+                   const Real& gap_b, const Real& velocity_b, const Real& curvature_b) {
   auto point = [](const Real& v) { return point_estimate(v); };
   const precision_scope<Real> guess_only(is_enclosure_v<Real> ? 20U : 0U);  // 0: unchanged
   const Real h = point(b - a);
-  // p(t) = gap_a + t (h velocity_a) + t^2 c2 + t^3 c3 on t in [0, 1].
+  // p(t) = gap_a + t m0 + t^2 q0 / 2 + t^3 c3 + t^4 c4 + t^5 c5 on t in [0, 1].
   const Real m0 = point(h * velocity_a);
   const Real m1 = point(h * velocity_b);
-  const Real c2 = point(3 * (gap_b - gap_a) - 2 * m0 - m1);
-  const Real c3 = point(2 * (gap_a - gap_b) + m0 + m1);
-  Real t = point(Real(1) - gap_b / m1);
-  const Real p = point(gap_a + t * (m0 + t * (c2 + t * c3)));
-  const Real dp = point(m0 + t * (2 * c2 + t * 3 * c3));
-  if (dp < Real(0)) t = point(t - p / dp);
-  if (!comparable_estimate(t) || !(t > Real(0) && t < Real(1))) t = point(Real(1) - gap_b / m1);
+  const Real q0 = point(h * h * curvature_a);
+  const Real q1 = point(h * h * curvature_b);
+  const Real r0 = point(gap_b - gap_a - m0 - q0 / 2);
+  const Real r1 = point(m1 - m0 - q0);
+  const Real r2 = point(q1 - q0);
+  const Real c2 = point(q0 / 2);
+  const Real c3 = point(10 * r0 - 4 * r1 + r2 / 2);
+  const Real c4 = point(-15 * r0 + 7 * r1 - r2);
+  const Real c5 = point(6 * r0 - 3 * r1 + r2 / 2);
+  const Real tangent = point(Real(1) - gap_b / m1);
+  Real t = tangent;
+  for (int step = 0; step < 3; ++step) {
+    const Real p = point(gap_a + t * (m0 + t * (c2 + t * (c3 + t * (c4 + t * c5)))));
+    const Real dp = point(m0 + t * (2 * c2 + t * (3 * c3 + t * (4 * c4 + t * 5 * c5))));
+    if (!(dp < Real(0))) break;
+    t = point(t - p / dp);
+  }
+  if (!comparable_estimate(t) || !(t > Real(0) && t < Real(1))) t = tangent;
   return point(a) + t * h;
 }
 
@@ -267,6 +281,25 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       far_hi = (p + sqrt(disc)) / 2;
     }
   }
+  // The last piece end below a time: piece j = 2 m (+ 1 if odd).
+  struct piece_target {
+    bool known = false;
+    Real m;
+    bool odd;
+    Real end;
+  };
+  auto jump_target = [&](const Real& limit) {
+    using std::floor;
+    const Real room = point_estimate(Real(limit - pieces.first_end));
+    Real m_even = floor(room);
+    Real m_odd = floor(room - second_length);
+    if (!(piece_end(m_even, false) < limit)) m_even -= 1;
+    if (!(piece_end(m_odd, true) < limit)) m_odd -= 1;
+    const bool jump_odd = piece_end(m_odd, true) > piece_end(m_even, false);
+    const Real m_jump = jump_odd ? m_odd : m_even;
+    return piece_target{true, m_jump, jump_odd, piece_end(m_jump, jump_odd)};
+  };
+  piece_target jump{};
   // Every piece is one evaluation; a flight that would need more than this many (it spans more
   // periods than the jump above can skip) ends in an error instead of a walk without end.
   constexpr std::int64_t max_pieces = 10000000;
@@ -328,7 +361,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       if (concave) {
         if (fb.gap <= Real(0)) {
           if (a == Real(0) && from_impact) return solve_from_start(b, b);
-          const Real guess = detail::hermite_guess(a, gap_a, velocity_a, b, fb.gap, fb.velocity);
+          // xi'' = -2 c vanishes at the piece ends; at the start of a flight it is -2 c(tau).
+          const Real curvature_a = a == Real(0) ? Real(-2 * (1 + kappa * f.sin_start())) : Real(0);
+          const Real guess = detail::hermite_guess(a, gap_a, velocity_a, curvature_a, b, fb.gap, fb.velocity, Real(0));
           return detail::solve_landing(f, a, b, false, guess, tol, evaluations);
         }
       } else if (velocity_a < Real(0)) {
@@ -412,27 +447,20 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     }
     if (certainly_greater(a, far_lo) && certainly_greater(far_hi, a)) {
       // Jump to the last piece end below far_hi, if that skips a piece: nothing in between can be
-      // a root.
-      using std::floor;
-      const Real room = point_estimate(Real(far_hi - pieces.first_end));
-      Real m_even = floor(room);
-      Real m_odd = floor(room - second_length);
-      if (!(piece_end(m_even, false) < far_hi)) m_even -= 1;
-      if (!(piece_end(m_odd, true) < far_hi)) m_odd -= 1;
-      const bool jump_odd = piece_end(m_odd, true) > piece_end(m_even, false);
-      const Real m_jump = jump_odd ? m_odd : m_even;
-      const Real b_jump = piece_end(m_jump, jump_odd);
+      // a root. The target is found once per flight.
+      if (!jump.known) jump = jump_target(far_hi);
       const Real next_end = odd ? piece_end(Real(m + 1), false) : piece_end(m, true);
-      if (certainly_greater(b_jump, next_end)) {
-        const bool ends_concave = jump_odd != pieces.starts_concave;
+      if (certainly_greater(jump.end, next_end)) {
+        const bool ends_concave = jump.odd != pieces.starts_concave;
         const flight_point<Real> fj = f.at_known_phase(
-            b_jump, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);
+            jump.end, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);
         ++evaluations;
-        a = b_jump;
+        a = jump.end;
         gap_a = fj.gap;
         velocity_a = fj.velocity;
-        m = m_jump;
-        odd = jump_odd;
+        m = jump.m;
+        odd = jump.odd;
+        far_hi = a;  // done: the pieces from here on are walked
       }
     }
     // On to the next piece.
