@@ -60,9 +60,19 @@ int main(int argc, char** argv) {
   if (direction != "forward" && direction != "backward") return usage();
   const bool backward = direction == "backward";
   const std::string kappa = argv[3];
-  const long impacts = std::atol(argv[4]);
+  char* end = nullptr;
+  const double kappa_value = std::strtod(argv[3], &end);
+  if (end == argv[3] || *end != '\0' || !(kappa_value > 0 && kappa_value < 1e12)) {
+    std::fprintf(stderr, "error: KAPPA '%s' must be a number in (0, 1e12)\n", argv[3]);
+    return 2;
+  }
+  const long impacts = std::strtol(argv[4], &end, 10);
+  if (end == argv[4] || *end != '\0' || impacts < 0 || impacts > 100000000) {
+    std::fprintf(stderr, "error: N '%s' must be a whole number from 0 to 1e8\n", argv[4]);
+    return 2;
+  }
   auto floating = [&]<class Real>() {
-    const impact_map<Real> map{parameters<Real>(Real(std::stod(kappa)), Real(0.8))};
+    const impact_map<Real> map{parameters<Real>(Real(kappa_value), Real(0.8))};
     return run<Real>(map, {Real(0), Real(1)}, backward, impacts);
   };
   auto on_balls = [&](unsigned digits) {
