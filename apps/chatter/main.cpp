@@ -174,7 +174,7 @@ int run_cli(int argc, char** argv) {
     } else {
       discard_outputs();
     }
-    return 0;
+    return end_run(0, false, "");
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -182,23 +182,23 @@ int run_cli(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ExtrasError& e) {
-    std::cerr << "error: " << shortened(unexpected_arguments(app)) << '\n';
-    return 2;
+    const std::string line = "error: " + shortened(unexpected_arguments(app));
+    std::cerr << line << '\n';
+    return end_run(2, false, line);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << shortened(e.what()) << '\n';
-    return 2;
+    const std::string line = "error: " + shortened(e.what());
+    std::cerr << line << '\n';
+    return end_run(2, false, line);
   } catch (const chatter::error& e) {
     discard_outputs();
     const std::string line = "error: " + shortened(e.what());
     std::cerr << line << '\n';
-    end_failed_run(2, false, line);
-    return 2;
+    return end_run(2, false, line);
   } catch (const std::exception& e) {
     discard_outputs();
     const std::string line = "error: internal: " + shortened(e.what());
     std::cerr << line << '\n';
-    end_failed_run(3, true, line);
-    return 3;
+    return end_run(3, true, line);
   }
 }
 

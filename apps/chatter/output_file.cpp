@@ -58,16 +58,28 @@ void claim(const std::string& target, const std::string& path) {
 
 output_file::output_file(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw error("output path is empty");
-  std::error_code ec;
-  const fs::file_status status = fs::status(path_, ec);
-  if (fs::is_directory(status)) throw error("'" + path_ + "' is a directory, not a file");
-  if (!writes_output()) {  // another rank of a team: rank 0 writes the file
+  std::string failure;
+  if (writes_output()) {
+    try {
+      open_target();
+    } catch (const error& e) {
+      failure = e.what();
+    }
+  } else {  // another rank of a team: rank 0 writes the file
     discarded_ = true;
     direct_ = true;
     target_ = temporary_ = "/dev/null";
     out_.open(temporary_);
-    return;
   }
+  // Before any sweep, so that the other ranks do not wait in one for a rank 0 that has failed.
+  failure = rank0_failure(failure);
+  if (!failure.empty()) throw error(failure);
+}
+
+void output_file::open_target() {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path_, ec);
+  if (fs::is_directory(status)) throw error("'" + path_ + "' is a directory, not a file");
   direct_ = fs::exists(status) && !fs::is_regular_file(status);
   target_ = direct_ ? path_ : resolved(path_);
   if (!direct_) claim(target_, path_);

@@ -37,6 +37,8 @@ class output_file {
   bool discarded() const { return discarded_; }
 
  private:
+  void open_target();  // rank 0's (or the lone process's) checks and temporary
+
   std::string path_;                              // as given, for messages
   std::string target_;                            // the file replaced: path_ with symbolic links followed
   std::string temporary_;                         // target_ itself when writing directly

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <streambuf>
@@ -31,8 +32,14 @@ std::streambuf*& real_error_stream() {
 }
 #endif
 
-std::unique_ptr<process_team>& team() {
-  static std::unique_ptr<process_team> t;
+#ifdef CHATTER_WITH_MPI
+using team_type = mpi_team;
+#else
+using team_type = process_team;  // never made
+#endif
+
+std::unique_ptr<team_type>& team() {
+  static std::unique_ptr<team_type> t;
   return t;
 }
 
@@ -50,16 +57,26 @@ void join_team([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #endif
 }
 
-void end_failed_run([[maybe_unused]] int status, [[maybe_unused]] bool internal,
-                    [[maybe_unused]] const std::string& line) {
+std::string rank0_failure(const std::string& mine) {
 #ifdef CHATTER_WITH_MPI
-  if (!team() || team()->size() == 1) return;
-  if (team()->rank() != 0) {
-    if (!internal) return;
+  if (team() && team()->size() > 1) return team()->from_rank0(mine);
+#endif
+  return mine;
+}
+
+int end_run(int status, [[maybe_unused]] bool internal, [[maybe_unused]] const std::string& line) {
+#ifdef CHATTER_WITH_MPI
+  if (!team() || team()->size() == 1) return status;
+  if (team()->rank() != 0 && internal) {
     std::ostream(real_error_stream()) << line << " (rank " << team()->rank() << ")\n";
   }
   std::cerr.flush();
-  mpi_team::abort(status);
+  // Long enough for every rank to meet an error that all meet alike (the options, a failing
+  // item), far shorter than a sweep that the other ranks may be stuck in.
+  constexpr std::chrono::seconds grace{5};
+  return team()->agree_exit_status(status, grace);
+#else
+  return status;
 #endif
 }
 

@@ -23,12 +23,17 @@ bool writes_output();
 // The threads option's count on this process, with the team for the sweep to share.
 sweep_workers sweep_workers_for(int threads_option);
 
-// Ends a failed run on a team of several processes, after rank 0 wrote the error line: rank 0's
-// failure (with its outputs, or one every rank meets) stops every rank, since the others may be
-// waiting for it in a sweep; another rank's internal failure, its own, does the same after
-// writing `line` to its standard error. Returns where the run is alone, or for another rank's
-// broken contract, which every rank meets alike.
-void end_failed_run(int status, bool internal, const std::string& line);
+// Rank 0's failure in a step that it alone takes (opening its output files), made every rank's
+// so that the whole team fails alike: its message, empty if it succeeded. Every rank calls it at
+// the same point, outside sweeps; alone, `mine`.
+std::string rank0_failure(const std::string& mine);
+
+// The exit status of the run, after rank 0 wrote its error line if it failed: alone, `status`;
+// on a team of several processes, the highest of every rank's, agreed among them before they
+// leave. Another rank's internal failure, its own, first writes `line` to its standard error. A
+// failure that some rank does not meet (it may be waiting for this one in a sweep) stops every
+// rank instead.
+int end_run(int status, bool internal, const std::string& line);
 
 // The sweeps share their work among the processes; for any other subcommand, an error when
 // several processes run.

@@ -39,10 +39,12 @@ mpi_team::mpi_team(int& argc, char**& argv) {
   if (provided < MPI_THREAD_SERIALIZED) throw std::runtime_error("MPI: the library does not serve threads");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  check(MPI_Comm_dup(MPI_COMM_WORLD, &ending_), "MPI_Comm_dup");
 }
 
 mpi_team::~mpi_team() {
   if (server_.joinable()) server_.join();
+  if (ending_ != MPI_COMM_NULL) MPI_Comm_free(&ending_);
   MPI_Finalize();
 }
 
@@ -50,6 +52,7 @@ void mpi_team::begin_sweep(std::int64_t n) {
   const std::lock_guard<std::mutex> lock(guard_);
   MPI_Barrier(MPI_COMM_WORLD);  // the last sweep is over everywhere
   n_ = n;
+  in_sweep_ = true;
   if (rank_ == 0) {
     next_ = 0;
     if (size_ > 1) server_ = std::thread([this] { serve_claims(); });
@@ -98,6 +101,7 @@ std::vector<std::string> mpi_team::exchange(const std::string& mine, item_failur
   } else if (server_.joinable()) {
     server_.join();
   }
+  in_sweep_ = false;
   // The failure of the lowest index: every rank's, then the owner's message to all.
   const std::int64_t none = INT64_MAX;
   const std::int64_t my_index = failure.what == item_failure::kind::none ? none : failure.index;
@@ -145,6 +149,36 @@ std::vector<std::string> mpi_team::exchange(const std::string& mine, item_failur
                                  static_cast<std::size_t>(counts[static_cast<std::size_t>(p)])));
   }
   return parts;
+}
+
+std::string mpi_team::from_rank0(std::string mine) {
+  const std::lock_guard<std::mutex> lock(guard_);
+  auto length = static_cast<std::int64_t>(mine.size());
+  MPI_Bcast(&length, 1, MPI_INT64_T, 0, MPI_COMM_WORLD);
+  mine.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(mine.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return mine;
+}
+
+int mpi_team::agree_exit_status(int status, std::chrono::milliseconds grace) {
+  // Inside a sweep the other ranks wait in its collectives or for claims that rank 0's server
+  // thread answers; MPI_THREAD_SERIALIZED leaves no room for another call beside that thread.
+  if (in_sweep_) abort(status);
+  int agreed = status;
+  MPI_Request request = MPI_REQUEST_NULL;
+  check(MPI_Iallreduce(&status, &agreed, 1, MPI_INT, MPI_MAX, ending_, &request), "MPI_Iallreduce");
+  if (status == 0) {
+    MPI_Wait(&request, MPI_STATUS_IGNORE);
+    return agreed;
+  }
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done != 0) return agreed;
+    if (std::chrono::steady_clock::now() > deadline) abort(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 void mpi_team::abort(int status) {

@@ -98,6 +98,15 @@ expect_ranks_error "unwritable output" "/nonexistent" bifurcation --kappa 1:2:4 
 expect_ranks_error "an item fails on some rank" "at r = 0.999999: threshold: kappa = " threshold --r 0.5:0.999999:3
 "$chatter" threshold --r 0.5:0.999999:3 >/dev/null 2>"$tmp/alone.err"
 [ "$(cat "$tmp/alone.err")" = "$(cat "$tmp/err")" ] && pass || fail "the failing item's line differs from one process's"
+# Errors that every rank meets, and rank 0's own after the sweeps, end through MPI_Finalize on
+# every rank, not MPI_Abort (whose teardown in mpirun now and then crashes or hangs). Without
+# --quiet, mpirun would report an abort.
+for args in "threshold --r 0.8" "threshold --r 0.5:0.999999:3" "bifurcation --kappa 1:2:4 --r 0.8 --out /nonexistent/x.csv"; do
+  # shellcheck disable=SC2086 # the words of args are the arguments
+  "$mpirun" -np 2 "$chatter" $args >/dev/null 2>"$tmp/err" </dev/null
+  rc=$?
+  [ "$rc" -eq 2 ] && ! grep -q "MPI_ABORT" "$tmp/err" && pass || fail "$args: exit $rc, no MPI_Abort expected: $(cat "$tmp/err")"
+done
 
 # Stopped (SIGTERM, as a batch scheduler stops a job; mpirun passes it to every rank): no output
 # file, no temporary left, a failed run.

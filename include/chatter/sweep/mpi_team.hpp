@@ -5,9 +5,13 @@
 // which it does not while it computes an item.) Built as the library chatter_mpi where MPI is
 // found.
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <mutex>
+#include <string>
 #include <thread>
+
+#include <mpi.h>
 
 #include "chatter/sweep/process_team.hpp"
 
@@ -32,11 +36,25 @@ class mpi_team final : public process_team {
   std::int64_t claim() override;
   std::vector<std::string> exchange(const std::string& mine, item_failure& failure) override;
 
+  // Rank 0's `mine`, given to every rank (all call it at the same point, outside sweeps).
+  std::string from_rank0(std::string mine);
+
+  // The run's exit status agreed by every rank, the highest of their `status`es, at the end of
+  // a run, whether it succeeded or failed: then every rank leaves through MPI_Finalize, and
+  // mpirun exits with that status. (mpirun's own teardown after MPI_Abort now and then crashes
+  // or hangs; the agreement keeps MPI_Abort to the runs that need it.) A rank whose run
+  // succeeded waits for the others however long they take; a failed one waits `grace` and
+  // then, as when it fails inside a sweep, whose other ranks may be waiting for it there, ends
+  // the whole run by MPI_Abort.
+  int agree_exit_status(int status, std::chrono::milliseconds grace);
+
   // Ends the whole run from any rank (an error on one rank only, or a signal).
   [[noreturn]] static void abort(int status);
 
  private:
-  void serve_claims();  // rank 0, during a sweep: until every other rank said it is done
+  void serve_claims();               // rank 0, during a sweep: until every other rank said it is done
+  MPI_Comm ending_ = MPI_COMM_NULL;  // the exit status's alone, matched by no sweep's collective
+  bool in_sweep_ = false;
   int rank_ = 0;
   int size_ = 1;
   std::int64_t n_ = 0;
