@@ -117,8 +117,41 @@ TEST(SinMinusIdentity, SeriesAndDirectFormAgreeAtTheSwitch) {
   EXPECT_NEAR(sin_minus_identity_over_identity(0.49999, std::sin(0.49999)), ref, 4 * eps * std::abs(ref));
   EXPECT_NEAR(sin_minus_identity_over_identity(0.5, std::sin(0.5)), static_cast<double>((sin(mpfr50(0.5)) - 0.5) / 0.5),
               8 * eps);
-  EXPECT_EQ(sin_minus_identity_over_identity(1e-200, 1e-200),
-            0.0);  // -y^2/6 underflows: right to the last bit  // -y^2/6 underflows: correct to the last bit
+  EXPECT_EQ(sin_minus_identity_over_identity(1e-200, 1e-200), 0.0);  // -y^2/6 underflows: right to the last bit
+}
+
+// The series cut short where the later terms cannot move the sum (sin_series) is the whole
+// series to the last bit: at random y over 40 binades and just around every cut.
+template <class Real>
+void expect_short_sums_exact() {
+  const sin_series<Real>& series = sin_series_coefficients<Real>();
+  auto full_sum = [&](const Real& y) {
+    const Real y2 = y * y;
+    Real sum = series.c.back();
+    for (std::size_t k = series.c.size() - 1; k-- > 0;) sum = series.c[k] + y2 * sum;
+    return Real(y2 * sum);
+  };
+  std::vector<Real> ys;
+  std::mt19937_64 random(20261220);
+  std::uniform_real_distribution<double> binade(-40, -1);
+  for (int i = 0; i < 20000; ++i) ys.push_back(Real(std::exp2(binade(random))));
+  std::uniform_real_distribution<double> nudge(-1e-3, 1e-3);
+  for (const Real& t : series.exact_below) {
+    using std::sqrt;
+    for (int i = 0; i < 200; ++i) ys.push_back(Real(sqrt(t) * Real(1 + nudge(random))));
+  }
+  int short_sums = 0;
+  for (const Real& y : ys) {
+    if (y * y < series.exact_below.back()) ++short_sums;
+    ASSERT_TRUE(sin_minus_identity_over_identity(y, Real(0)) == full_sum(y)) << static_cast<double>(y);
+  }
+  EXPECT_GT(short_sums, 1000);  // the cut is exercised
+}
+
+TEST(SinMinusIdentity, ShortSumsAreTheWholeSeriesToTheLastBit) {
+  expect_short_sums_exact<double>();
+  expect_short_sums_exact<long double>();
+  expect_short_sums_exact<quad>();
 }
 
 }  // namespace

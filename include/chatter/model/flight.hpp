@@ -8,6 +8,7 @@
 // the trivial root s = 0 is divided out analytically: gap_rate = xi(s) / s keeps
 // full relative accuracy for s down to the bottom of the type's range (no
 // cancellation of sin y - y, no underflow of sin^2(pi s)).
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -28,7 +29,9 @@ struct flight_constants {
         four_pi_sq(4 * chatter::pi<Real>() * chatter::pi<Real>()),
         taylor_step_limit(root6(epsilon<Real>()) / (4 * chatter::pi<Real>())),
         cancellation_floor(1024 * epsilon<Real>() * (1 + kappa_)),
-        short_flight_velocity(Real(1) / (4 * chatter::pi<Real>())) {}
+        short_flight_velocity(Real(1) / (4 * chatter::pi<Real>())),
+        taylor_factors{Real(1) / 6, -four_pi_sq / 24, -four_pi_sq / 120, four_pi_sq * four_pi_sq / 720,
+                       four_pi_sq * four_pi_sq / 5040} {}
 
   Real kappa;
   Real pi;
@@ -40,6 +43,9 @@ struct flight_constants {
   Real taylor_step_limit;      // steps d with |2 pi d| < eps^(1/6) / 2
   Real cancellation_floor;     // 2^10 eps (1 + kappa): the rounding noise of xi / s, per unit s
   Real short_flight_velocity;  // 1 / (4 pi): flights with v / c(tau) below it count as short
+  // xi^(k+1)(0) / (k+1)! for k = 2..6 as multiples of xi'''(0), xi''(0) + 2, xi'''(0),
+  // xi''(0) + 2, xi'''(0): 1 / 3!, -4 pi^2 / 4!, -4 pi^2 / 5!, (4 pi^2)^2 / 6!, (4 pi^2)^2 / 7!.
+  std::array<Real, 5> taylor_factors;
 
  private:
   static Real sqrt_of(const Real& x) {
@@ -69,26 +75,37 @@ struct flight_point {
   Real root_velocity{};
 };
 
-// Coefficients (-1)^k / (2k+1)!, k = 1, 2, ..., of (sin y - y) / y as a series
-// in y^2, as many as reach the type's precision for |y| < 1/2 (7 for double).
-// Cached per precision, so a run-time MPFR precision gets its own table.
+// The series of (sin y - y) / y in y^2: coefficients (-1)^k / (2k+1)!, k = 1, 2, ..., as many
+// as reach the type's precision for |y| < 1/2 (7 for double), and for each coefficient c[m] the
+// y^2 below which Horner's scheme leaves it unchanged by all the later ones: there
+// |y^2 (c[m+1] + y^2 (...))| <= 1.02 y^2 |c[m+1]| is below a quarter ulp of c[m] (an ulp is at least eps |c[m]| / 2),
+// so the sum may start at c[m] with the same result to the last bit. Small flights (chattering) take one term. Cached
+// per precision, so a run-time MPFR precision gets its own table.
 template <real_number Real>
-const std::vector<Real>& sin_series_coefficients() {
+struct sin_series {
+  std::vector<Real> c;
+  std::vector<Real> exact_below;  // exact_below[m] = eps |c[m] / c[m+1]| / 8.16
+};
+
+template <real_number Real>
+const sin_series<Real>& sin_series_coefficients() {
   thread_local int cached_bits = -1;
-  thread_local std::vector<Real> c;
+  thread_local sin_series<Real> series;
   if (cached_bits != precision_bits<Real>()) {
     cached_bits = precision_bits<Real>();
-    c.clear();
+    series.c.clear();
+    series.exact_below.clear();
     Real term(1);
     const Real quarter = Real(1) / 4;  // y^2 < 1/4
     Real size(1);
     for (int k = 1; point_estimate(size) > epsilon<Real>() / 64; ++k) {
       term /= -Real((2 * k) * (2 * k + 1));
-      c.push_back(term);
+      series.c.push_back(term);
+      series.exact_below.push_back(epsilon<Real>() * Real((2 * k + 2) * (2 * k + 3)) / Real(8.16));
       size *= quarter / Real((2 * k) * (2 * k + 1));
     }
   }
-  return c;
+  return series;
 }
 
 // (sin y - y) / y without cancellation: the series below |y| = 1/2, the direct
@@ -105,10 +122,13 @@ Real sin_minus_identity_over_identity(const Real& y, const Real& sin_y) {
   if constexpr (is_enclosure_v<Real>) {
     return sin_minus_identity_ratio(y, sin_y);  // ball.hpp
   }
-  const std::vector<Real>& c = sin_series_coefficients<Real>();
+  const sin_series<Real>& series = sin_series_coefficients<Real>();
+  const std::vector<Real>& c = series.c;
   const Real y2 = y * y;
-  Real sum = c.back();
-  for (std::size_t k = c.size() - 1; k-- > 0;) sum = c[k] + y2 * sum;
+  std::size_t top = c.size() - 1;
+  while (top > 0 && y2 < series.exact_below[top - 1]) --top;  // all above y < 1e-7 in double
+  Real sum = c[top];
+  for (std::size_t k = top; k-- > 0;) sum = c[k] + y2 * sum;
   return y2 * sum;
 }
 
@@ -175,13 +195,6 @@ class flight {
     return evaluate(s, sin_y, versine, derivatives);
   }
 
-  // xi'(p.s + d) from the evaluation p, for the small step d that a converged root
-  // lies from its last evaluation, without a new sincos. Beyond the first two
-  // derivatives the flight's derive from the forcing alone,
-  // xi^(n+2) = -4 pi^2 xi^(n) for n >= 3 and xi'''' = -4 pi^2 (xi'' + 2), so a
-  // Taylor step to d^4 is exact up to a d^5 term, which is below the type's
-  // epsilon wherever it is used (|2 pi d| < eps^(1/6) / 2); larger steps take the
-  // closed form with a sincos.
   // Whether the evaluation at p.s + d may be carried from p by near() instead of made anew: where
   // both ends lie in the direct form's range (2 pi s >= 1/2), whose xi loses nothing to
   // cancellation or underflow (below it at() keeps xi / s as the primary quantity), by a Taylor
@@ -212,23 +225,23 @@ class flight {
     } else {
       // xi = Q + K2 sin(phi), Q a parabola with leading coefficient -1, phi = theta + 2 pi s: the
       // sinusoid turns by 2 pi d, the parabola moves exactly.
-      Real sin_d;
-      Real cos_d;
-      sin_cos_pi_small(Real(2 * d), sin_d, cos_d);
-      const Real versine_d = 1 - cos_d;
-      const Real kappa_sin = -(p.acceleration / 2 + 1);              // kappa sin(phi) at p
-      const Real kappa_cos = -p.jerk / (2 * k_->two_pi);             // kappa cos(phi) at p
-      const Real rise = kappa_cos * sin_d - kappa_sin * versine_d;   // kappa (sin(phi + 2 pi d) - sin(phi))
-      const Real turn = -kappa_cos * versine_d - kappa_sin * sin_d;  // kappa (cos(phi + 2 pi d) - cos(phi))
-      q.gap = p.gap + d * (p.velocity - kappa_cos / k_->pi - d) + rise / (k_->pi * k_->two_pi);
-      q.velocity = p.velocity - 2 * d + turn / k_->pi;
-      q.acceleration = p.acceleration - 2 * rise;
-      q.jerk = p.jerk - 2 * k_->two_pi * turn;
+      const turned_forcing t = turned(p, d);
+      q.gap = p.gap + d * (p.velocity - t.kappa_cos / k_->pi - d) + t.rise / (k_->pi * k_->two_pi);
+      q.velocity = p.velocity - 2 * d + t.turn / k_->pi;
+      q.acceleration = p.acceleration - 2 * t.rise;
+      q.jerk = p.jerk - 2 * k_->two_pi * t.turn;
     }
     q.gap_rate = (q.gap - gap0_) / q.s;
     return q;
   }
 
+  // xi'(p.s + d) from the evaluation p, for the small step d that a converged root
+  // lies from its last evaluation, without a new sincos. Beyond the first two
+  // derivatives the flight's derive from the forcing alone,
+  // xi^(n+2) = -4 pi^2 xi^(n) for n >= 3 and xi'''' = -4 pi^2 (xi'' + 2), so a
+  // Taylor step to d^4 is exact up to a d^5 term, which is below the type's
+  // epsilon wherever it is used (|2 pi d| < eps^(1/6) / 2); larger steps take the
+  // closed form (turned).
   Real velocity_after(const flight_point<Real>& p, const Real& d) const {
     using std::abs;
     if (abs(d) < k_->taylor_step_limit) {
@@ -236,12 +249,7 @@ class flight {
       const Real fifth = -k_->four_pi_sq * p.jerk;
       return p.velocity + d * (p.acceleration + d * (p.jerk / 2 + d * (fourth / 6 + d * (fifth / 24))));
     }
-    Real sin_y;
-    Real cos_y;
-    sin_cos(k_->two_pi * d, sin_y, cos_y);
-    const Real kappa_sin = -(p.acceleration / 2 + 1);   // kappa sin 2 pi (tau + s)
-    const Real kappa_cos = -p.jerk / (2 * k_->two_pi);  // kappa cos 2 pi (tau + s)
-    return p.velocity - 2 * d + (kappa_cos * (cos_y - 1) - kappa_sin * sin_y) / k_->pi;
+    return p.velocity - 2 * d + turned(p, d).turn / k_->pi;
   }
 
   // An estimate of the first landing of a short flight from an impact that starts concave
@@ -256,29 +264,29 @@ class flight {
     auto point = [](const Real& x) { return point_estimate(x); };
     const Real c0 = point(c0_);
     if (!(c0 > Real(0)) || !(v_ > Real(0))) return Real(0);
-    const Real four_pi_sq = point(k_->four_pi_sq);
-    const Real d2 = point(Real(-2 * c0));
+    const std::array<Real, 5>& f = k_->taylor_factors;
+    const Real d2_plus_2 = point(Real(2 - 2 * c0));
     const Real d3 = point(Real(-2 * k_->two_pi * k_->kappa * cos0_));
-    const Real d4 = point(Real(-four_pi_sq * (d2 + 2)));
-    const Real d5 = point(Real(-four_pi_sq * d3));
-    const Real d6 = point(Real(-four_pi_sq * d4));
-    const Real d7 = point(Real(-four_pi_sq * d5));
     // g(s) = g0 + s (g1 + s (g2 + ...)), g_k = xi^(k+1)(0) / (k+1)!
     const Real g0 = point(v_);
-    const Real g1 = d2 / 2;
-    const Real g2 = d3 / 6;
-    const Real g3 = d4 / 24;
-    const Real g4 = d5 / 120;
-    const Real g5 = d6 / 720;
-    const Real g6 = d7 / 5040;
+    const Real g1 = -c0;
+    const Real g2 = point(Real(f[0] * d3));
+    const Real g3 = point(Real(f[1] * d2_plus_2));
+    const Real g4 = point(Real(f[2] * d3));
+    const Real g5 = point(Real(f[3] * d2_plus_2));
+    const Real g6 = point(Real(f[4] * d3));
     Real s = g0 / c0;
     for (int i = 0; i < 4; ++i) {
       const Real g = g0 + s * (g1 + s * (g2 + s * (g3 + s * (g4 + s * (g5 + s * g6)))));
       const Real dg = g1 + s * (2 * g2 + s * (3 * g3 + s * (4 * g4 + s * (5 * g5 + s * 6 * g6))));
       if (!(dg < Real(0))) return Real(0);
-      const Real next = s - g / dg;
+      const Real step = g / dg;
+      const Real next = s - step;
       if (!(next > s / 2 && next < 2 * s)) return Real(0);
       s = next;
+      // Settled to 2^-20 of s: the next step would be below 2^-40 of it, far below the
+      // polynomial's own error, and Halley's steps meet the root as fast from here.
+      if (abs(step) * 1048576 < s) break;
     }
     return s;
   }
@@ -300,6 +308,29 @@ class flight {
   }
 
  private:
+  // The forcing's sinusoid at p, phi = theta + 2 pi p.s, turned by 2 pi d: kappa cos(phi), and
+  // kappa (sin(phi + 2 pi d) - sin(phi)), kappa (cos(phi + 2 pi d) - cos(phi)). kappa sin(phi) and
+  // kappa cos(phi) come from p's xi'' and xi''': one sincos of the step alone.
+  struct turned_forcing {
+    Real kappa_cos;
+    Real rise;
+    Real turn;
+  };
+  turned_forcing turned(const flight_point<Real>& p, const Real& d) const {
+    using std::abs;
+    Real sin_d;
+    Real cos_d;
+    if (abs(d) <= Real(0.125)) {
+      sin_cos_pi_small(Real(2 * d), sin_d, cos_d);
+    } else {
+      sin_cos_pi(Real(2 * d), sin_d, cos_d);
+    }
+    const Real versine_d = 1 - cos_d;
+    const Real kappa_sin = -(p.acceleration / 2 + 1);
+    const Real kappa_cos = -p.jerk / (2 * k_->two_pi);
+    return {kappa_cos, kappa_cos * sin_d - kappa_sin * versine_d, -kappa_cos * versine_d - kappa_sin * sin_d};
+  }
+
   // xi and its derivatives from sin y and 1 - cos y, for y >= 1/2 where the
   // direct form of xi loses nothing.
   flight_point<Real> evaluate(const Real& s, const Real& sin_y, const Real& versine, int derivatives) const {
