@@ -4,6 +4,7 @@
 #include <chrono>
 #include <climits>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ void check(int status, const char* what) {
 
 }  // namespace
 
+struct mpi_team::exit_channel {
+  MPI_Comm comm = MPI_COMM_NULL;
+};
+
 bool mpi_team::launched() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK"}) {
     if (std::getenv(name) != nullptr) return true;
@@ -39,12 +44,13 @@ mpi_team::mpi_team(int& argc, char**& argv) {
   if (provided < MPI_THREAD_SERIALIZED) throw std::runtime_error("MPI: the library does not serve threads");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  check(MPI_Comm_dup(MPI_COMM_WORLD, &ending_), "MPI_Comm_dup");
+  exit_ = std::make_unique<exit_channel>();
+  check(MPI_Comm_dup(MPI_COMM_WORLD, &exit_->comm), "MPI_Comm_dup");
 }
 
 mpi_team::~mpi_team() {
   if (server_.joinable()) server_.join();
-  if (ending_ != MPI_COMM_NULL) MPI_Comm_free(&ending_);
+  if (exit_ && exit_->comm != MPI_COMM_NULL) MPI_Comm_free(&exit_->comm);
   MPI_Finalize();
 }
 
@@ -166,7 +172,7 @@ int mpi_team::agree_exit_status(int status, std::chrono::milliseconds grace) {
   if (in_sweep_) abort(status);
   int agreed = status;
   MPI_Request request = MPI_REQUEST_NULL;
-  check(MPI_Iallreduce(&status, &agreed, 1, MPI_INT, MPI_MAX, ending_, &request), "MPI_Iallreduce");
+  check(MPI_Iallreduce(&status, &agreed, 1, MPI_INT, MPI_MAX, exit_->comm, &request), "MPI_Iallreduce");
   if (status == 0) {
     MPI_Wait(&request, MPI_STATUS_IGNORE);
     return agreed;

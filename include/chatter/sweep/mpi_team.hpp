@@ -7,11 +7,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
-
-#include <mpi.h>
 
 #include "chatter/sweep/process_team.hpp"
 
@@ -52,8 +51,11 @@ class mpi_team final : public process_team {
   [[noreturn]] static void abort(int status);
 
  private:
-  void serve_claims();               // rank 0, during a sweep: until every other rank said it is done
-  MPI_Comm ending_ = MPI_COMM_NULL;  // the exit status's alone, matched by no sweep's collective
+  void serve_claims();  // rank 0, during a sweep: until every other rank said it is done
+  // The exit status's own communicator, which no sweep's collective matches (MPI's handle, kept
+  // out of this header so that it compiles without mpi.h).
+  struct exit_channel;
+  std::unique_ptr<exit_channel> exit_;
   bool in_sweep_ = false;
   int rank_ = 0;
   int size_ = 1;
