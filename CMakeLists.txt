@@ -77,8 +77,19 @@ add_library(chatter
   src/io/real_text.cpp
   src/io/state_text.cpp
   src/sweep/wire.cpp
-  src/sweep/thread_caches.cpp)
+  src/sweep/thread_caches.cpp
+  src/batch/lane_support.cpp)
 add_library(chatter::chatter ALIAS chatter)
+# The SIMD lanes of sweeps in double: one unit built for x86-64-v4 (AVX-512), chosen at run time
+# where the processor has it. No contraction into fused multiply-adds: each lane must round as
+# the scalar map, built for the baseline, does.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  target_sources(chatter PRIVATE src/batch/lane_orbits_x86_64_v4.cpp)
+  set_source_files_properties(src/batch/lane_orbits_x86_64_v4.cpp PROPERTIES
+    COMPILE_OPTIONS "-march=x86-64-v4;-ffp-contract=off;-Wno-psabi")
+  set_source_files_properties(src/batch/lane_support.cpp PROPERTIES
+    COMPILE_DEFINITIONS CHATTER_HAVE_LANES_X86_64_V4)
+endif()
 target_include_directories(chatter PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -17,24 +17,13 @@
 #include <benchmark/benchmark.h>
 
 #include "chatter/chatter.hpp"
+#include "dependent_sincos.hpp"
 
 namespace {
 
 using namespace chatter;
 
 constexpr double r = 0.8;
-
-// A chain of libm sincos calls, each on an argument formed from the previous results.
-void dependent_sincos(benchmark::State& state) {
-  double x = 0.3;
-  for (auto _ : state) {
-    const double s = std::sin(x);
-    const double c = std::cos(x);  // GCC fuses the pair into one sincos call
-    x = 0.25 + 0.5 * (s * c);
-    benchmark::DoNotOptimize(x);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
 
 // The same chain with chatter's sin(pi x), cos(pi x) in double (sin_cos_pi.hpp).
 void dependent_sin_cos_pi(benchmark::State& state) {

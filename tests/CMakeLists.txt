@@ -19,6 +19,7 @@ chatter_test(roots)
 chatter_test(time)
 chatter_test(analysis Threads::Threads)
 chatter_test(sweep Threads::Threads)
+chatter_test(batch Threads::Threads)
 chatter_test(io chatter::hdf5)
 chatter_test(plot chatter::plot)
 
@@ -61,3 +62,4 @@ if(TARGET chatter_python)
   set_tests_properties(python.example.fig5 PROPERTIES LABELS python TIMEOUT 120
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+add_test(NAME batch.lane_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/lane_symbols_test.sh $<TARGET_FILE:chatter>)

@@ -88,6 +88,9 @@ class impact_map {
   const parameters<Real>& params() const { return params_; }
   const phase_geometry<Real>& phases() const { return phases_; }
   const tolerance<Real>& tol() const { return tol_; }
+  const flight_constants<Real>& constants() const { return constants_; }
+  // States with |tau| or a flight's phases beyond this escape (resolvable_span).
+  const Real& resolvable() const { return resolvable_; }
 
   step_result<Real> forward(const impact_state<Real>& x) const { return decided_step(x, direction::forward); }
   step_result<Real> backward(const impact_state<Real>& x) const { return decided_step(x, direction::backward); }

@@ -34,13 +34,15 @@ inline constexpr double cos_pi_coefficients[7] = {-0x1.3bd3cc9be45dep+2, 0x1.03c
 // sin(pi r), cos(pi r) for |r| <= 1/4. pi r is kept apart from the rest of the series, so the
 // leading term is rounded once. The polynomials go by Estrin's scheme (pairs, then powers z^2):
 // half the dependent steps of Horner's, which is what a chain of flight evaluations waits on.
-inline void sin_cos_pi_kernel(double r, double& s, double& c) {
+// Number is double or lanes of doubles (batch/lanes.hpp): one text, the same bits in each lane.
+template <class Number>
+void sin_cos_pi_kernel(const Number& r, Number& s, Number& c) {
   const double* S = sin_pi_coefficients;
   const double* C = cos_pi_coefficients;
-  const double z = r * r;
-  const double z2 = z * z;
-  const double sin_tail = (S[1] + z * S[2]) + z2 * ((S[3] + z * S[4]) + z2 * (S[5] + z * S[6]));
-  const double cos_poly = (C[0] + z * C[1]) + z2 * ((C[2] + z * C[3]) + z2 * ((C[4] + z * C[5]) + z2 * C[6]));
+  const Number z = r * r;
+  const Number z2 = z * z;
+  const Number sin_tail = (S[1] + z * S[2]) + z2 * ((S[3] + z * S[4]) + z2 * (S[5] + z * S[6]));
+  const Number cos_poly = (C[0] + z * C[1]) + z2 * ((C[2] + z * C[3]) + z2 * ((C[4] + z * C[5]) + z2 * C[6]));
   s = r * S[0] + (r * z) * sin_tail;
   c = 1.0 + z * cos_poly;
 }

@@ -1,0 +1,37 @@
+#pragma once
+// Many independent orbits of zeno_map<double> at once, on SIMD lanes (AVX-512: eight doubles a
+// register), for sweeps: each orbit is iterate_periodic's, bit for bit (steps the lanes do not
+// take themselves go to the scalar map), whatever the number and grouping of orbits.
+// tests/batch/lane_orbits_test.cpp compares them with the scalar iteration.
+#include <cstdint>
+
+#include "chatter/accumulation.hpp"
+#include "chatter/iterate.hpp"
+
+namespace chatter {
+
+// One orbit: its map (which must outlive the run), start and number of steps.
+struct lane_orbit {
+  const zeno_map<double>* map;
+  impact_state<double> start;
+  std::int64_t steps;
+};
+
+// Where the orbits' results go: orbit i keeps its steps n = after + 1 .. after + slots (absolute
+// phases, as iterate_periodic's observer sees them) in kept[i * slots ...], their number in
+// kept_count[i] (fewer if the orbit ended early), and its orbit_end in ends[i].
+struct lane_orbit_outputs {
+  std::int64_t after;
+  std::int64_t slots;
+  step_result<double>* kept;
+  std::int64_t* kept_count;
+  orbit_end<double>* ends;
+};
+
+// Whether this processor runs the lanes (x86-64-v4: AVX-512 F, BW, CD, DQ, VL). Elsewhere
+// lane_orbits takes the scalar iteration, with the same results.
+bool lane_orbits_available();
+
+void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out);
+
+}  // namespace chatter

@@ -1,0 +1,45 @@
+#pragma once
+// What the lanes (lane_map.hpp) know of each lane's map, filled by the scalar code
+// (lane_support.cpp): the batch translation units are built for another instruction set, and
+// must not emit copies of the library's inline functions that the rest of the program could
+// pick up (tests/batch: their symbols).
+#include <cstdint>
+
+#include "chatter/accumulation.hpp"
+#include "chatter/batch/lane_orbits.hpp"
+
+namespace chatter::detail {
+
+inline constexpr int lane_count = 8;
+
+using lane_double = double __attribute__((vector_size(8 * lane_count)));
+using lane_mask = std::int64_t __attribute__((vector_size(8 * lane_count)));
+
+// zeno_map<double>'s constants (flight_constants, phase_geometry, impact_map::resolvable), one
+// lane each, and the series of (sin y - y) / y (flight.hpp), the same for all.
+struct lane_model {
+  lane_double kappa, r;
+  lane_double kappa_over_pi, kappa_over_two_pi_sq, sqrt_kappa_over_pi, taylor_step_limit, cancellation_floor;
+  lane_double taylor_factors[5];
+  lane_mask lifts_off;
+  lane_double tau_d, tau_a, lift_off_length, sticking_length, sin_boundary, cos_detachment;
+  lane_double resolvable;
+  lane_mask uses_tail;  // the policy is resolve or stall: deep chattering ends in the tail
+  const zeno_map<double>* maps[lane_count];
+  static constexpr int max_series_terms = 8;
+  int series_terms;
+  double series_c[max_series_terms];
+  double series_exact_below[max_series_terms];
+};
+
+// Lane i takes the model of z.
+void set_lane(lane_model& model, int i, const zeno_map<double>& z);
+// The scalar map's step, for the lanes' fallback.
+step_result<double> scalar_zeno_step(const zeno_map<double>& z, const impact_state<double>& x);
+// Whether z takes the chattering tail from x (chattering_tail > 0).
+bool takes_chattering_tail(const zeno_map<double>& z, const impact_state<double>& x);
+
+// The lanes' run, compiled for x86-64-v4 (lane_orbits_x86_64_v4.cpp).
+void lane_orbits_x86_64_v4(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out);
+
+}  // namespace chatter::detail

@@ -1,0 +1,90 @@
+// The lanes' run of many orbits, built for x86-64-v4 (AVX-512), with contractions into fused
+// multiply-adds off (CMakeLists.txt): each lane rounds as the scalar map does.
+#define CHATTER_LANES_TARGET x86_64_v4
+#include <cmath>
+#include <cstdint>
+
+#include "lane_map.hpp"
+
+namespace chatter::detail {
+
+namespace CHATTER_LANES_TARGET {
+namespace {
+
+// Each lane follows one orbit as iterate_periodic does (the map sees the reduced phase, whole
+// periods are counted apart) and takes the next orbit when its own ends.
+void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out) {
+  struct lane {
+    std::int64_t orbit = -1;  // -1: idle
+    std::int64_t n = 0;       // steps taken
+    double periods = 0;
+  };
+  lane lanes[lane_count];
+  lane_model model{};
+  lane_double tau = splat(0.0);
+  lane_double w = splat(0.0);
+  lane_mask live = splat_mask(false);
+  std::int64_t next = 0;
+  auto end_orbit = [&](int i, const orbit_end<double>& e) {
+    out.ends[lanes[i].orbit] = e;
+    lanes[i].orbit = -1;
+    live[i] = 0;
+  };
+  auto refill = [&](int i) {
+    while (lanes[i].orbit < 0 && next < count) {
+      const std::int64_t id = next++;
+      const lane_orbit& o = orbits[id];
+      lanes[i] = {id, 0, std::floor(o.start.tau)};
+      out.kept_count[id] = 0;
+      if (o.steps <= 0) {
+        end_orbit(i, {o.start, 0, event::flight});
+        continue;
+      }
+      set_lane(model, i, *o.map);
+      tau[i] = o.start.tau - lanes[i].periods;
+      w[i] = o.start.w;
+      live[i] = -1;
+    }
+  };
+  for (int i = 0; i < lane_count; ++i) refill(i);
+  while (any(live)) {
+    const lane_step s = zeno_forward(model, tau, w, live);
+    for (int i = 0; i < lane_count; ++i) {
+      if (!live[i]) continue;
+      lane& l = lanes[i];
+      const impact_state<double> x{tau[i], w[i]};
+      step_result<double> r =
+          s.fallback[i] != 0
+              ? scalar_zeno_step(*model.maps[i], x)
+              : step_result<double>{
+                    {s.tau[i], s.w[i]}, event::flight, s.flight_time[i], static_cast<int>(s.evaluations[i])};
+      ++l.n;
+      if (r.what == event::rest || r.what == event::escape || r.what == event::undecided) {
+        end_orbit(i, {{l.periods + x.tau, x.w}, l.n - 1, r.what, r.reason});
+        refill(i);
+        continue;
+      }
+      const double whole = std::floor(r.state.tau);
+      l.periods += whole;
+      tau[i] = r.state.tau - whole;
+      w[i] = r.state.w;
+      r.state = {l.periods + tau[i], w[i]};
+      if (l.n > out.after && l.n <= out.after + out.slots) {
+        out.kept[l.orbit * out.slots + out.kept_count[l.orbit]++] = r;
+      }
+      if (r.what == event::stuck || l.n == orbits[l.orbit].steps) {
+        end_orbit(i, {r.state, l.n, r.what});
+        refill(i);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace CHATTER_LANES_TARGET
+
+void lane_orbits_x86_64_v4(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out) {
+  CHATTER_LANES_TARGET::run(count, orbits, out);
+}
+
+}  // namespace chatter::detail

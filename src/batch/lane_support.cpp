@@ -1,0 +1,87 @@
+// The scalar side of the lanes: their model, the scalar steps they hand back, and the choice
+// between the lanes and the scalar iteration.
+#include <cmath>
+
+#include "chatter/batch/lane_orbits.hpp"
+#include "chatter/error.hpp"
+#include "chatter/model/flight.hpp"
+#include "lane_model.hpp"
+
+namespace chatter {
+
+namespace detail {
+
+void set_lane(lane_model& model, int i, const zeno_map<double>& z) {
+  const impact_map<double>& m = z.map();
+  const flight_constants<double>& k = m.constants();
+  const phase_geometry<double>& g = m.phases();
+  model.kappa[i] = k.kappa;
+  model.r[i] = m.params().r();
+  model.kappa_over_pi[i] = k.kappa_over_pi;
+  model.kappa_over_two_pi_sq[i] = k.kappa_over_two_pi_sq;
+  model.sqrt_kappa_over_pi[i] = k.sqrt_kappa_over_pi;
+  model.taylor_step_limit[i] = k.taylor_step_limit;
+  model.cancellation_floor[i] = k.cancellation_floor;
+  for (int j = 0; j < 5; ++j) model.taylor_factors[j][i] = k.taylor_factors[static_cast<std::size_t>(j)];
+  model.lifts_off[i] = g.lifts_off ? -1 : 0;
+  model.tau_d[i] = g.tau_d;
+  model.tau_a[i] = g.tau_a;
+  model.lift_off_length[i] = g.lift_off_length;
+  model.sticking_length[i] = g.sticking_length;
+  model.sin_boundary[i] = g.sin_boundary;
+  model.cos_detachment[i] = g.cos_detachment;
+  model.resolvable[i] = m.resolvable();
+  model.uses_tail[i] = z.policy() != zeno_policy::underflow ? -1 : 0;
+  model.maps[i] = &z;
+  const sin_series<double>& series = sin_series_coefficients<double>();
+  if (series.c.size() > lane_model::max_series_terms) throw error("internal: the lanes' sine series is too short");
+  model.series_terms = static_cast<int>(series.c.size());
+  for (std::size_t j = 0; j < series.c.size(); ++j) {
+    model.series_c[j] = series.c[j];
+    model.series_exact_below[j] = series.exact_below[j];
+  }
+}
+
+step_result<double> scalar_zeno_step(const zeno_map<double>& z, const impact_state<double>& x) { return z(x); }
+
+bool takes_chattering_tail(const zeno_map<double>& z, const impact_state<double>& x) {
+  return chattering_tail(z.params(), x) > 0.0;
+}
+
+namespace {
+
+// The same results on the scalar iteration.
+void scalar_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out) {
+  for (std::int64_t i = 0; i < count; ++i) {
+    const lane_orbit& o = orbits[i];
+    out.kept_count[i] = 0;
+    out.ends[i] = iterate_periodic<double>(*o.map, o.start, o.steps, [&](std::int64_t n, const step_result<double>& r) {
+      if (n > out.after && n <= out.after + out.slots) out.kept[i * out.slots + out.kept_count[i]++] = r;
+    });
+  }
+}
+
+}  // namespace
+}  // namespace detail
+
+bool lane_orbits_available() {
+#if defined(CHATTER_HAVE_LANES_X86_64_V4)
+  // pi and 2 pi as the lanes write them (lane_map.hpp).
+  static const bool constants_agree = pi<double>() == 0x1.921fb54442d18p+1 && two_pi<double>() == 0x1.921fb54442d18p+2;
+  return constants_agree && __builtin_cpu_supports("x86-64-v4");
+#else
+  return false;
+#endif
+}
+
+void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out) {
+#if defined(CHATTER_HAVE_LANES_X86_64_V4)
+  if (lane_orbits_available()) {
+    detail::lane_orbits_x86_64_v4(count, orbits, out);
+    return;
+  }
+#endif
+  detail::scalar_orbits(count, orbits, out);
+}
+
+}  // namespace chatter

@@ -1,0 +1,141 @@
+// The lanes (batch/lane_orbits.hpp) against the scalar iteration, bit for bit: every kept step
+// (state, flight time, event, evaluations) and every orbit's end. Reference: iterate_periodic on
+// zeno_map<double>, the iteration the lanes reproduce.
+#include "chatter/batch/lane_orbits.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "chatter/analysis/brute_force.hpp"
+
+namespace {
+
+using namespace chatter;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+struct run_result {
+  std::vector<step_result<double>> kept;
+  std::vector<std::int64_t> kept_count;
+  std::vector<orbit_end<double>> ends;
+};
+
+run_result on_lanes(const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
+  run_result r{std::vector<step_result<double>>(orbits.size() * static_cast<std::size_t>(slots)),
+               std::vector<std::int64_t>(orbits.size()), std::vector<orbit_end<double>>(orbits.size())};
+  lane_orbits(static_cast<std::int64_t>(orbits.size()), orbits.data(),
+              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data()});
+  return r;
+}
+
+// Compares each orbit with iterate_periodic; returns the number of differing orbits.
+int differing_orbits(const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
+  const run_result lanes = on_lanes(orbits, after, slots);
+  int differing = 0;
+  for (std::size_t i = 0; i < orbits.size(); ++i) {
+    std::vector<step_result<double>> kept;
+    const orbit_end<double> end = iterate_periodic<double>(*orbits[i].map, orbits[i].start, orbits[i].steps,
+                                                           [&](std::int64_t n, const step_result<double>& r) {
+                                                             if (n > after && n <= after + slots) kept.push_back(r);
+                                                           });
+    bool same = lanes.kept_count[i] == static_cast<std::int64_t>(kept.size());
+    for (std::size_t j = 0; same && j < kept.size(); ++j) {
+      const step_result<double>& a = kept[j];
+      const step_result<double>& b = lanes.kept[i * static_cast<std::size_t>(slots) + j];
+      same = same_bits(a.state.tau, b.state.tau) && same_bits(a.state.w, b.state.w) &&
+             same_bits(a.flight_time, b.flight_time) && a.what == b.what && a.evaluations == b.evaluations &&
+             a.tail_impacts == b.tail_impacts;
+    }
+    const orbit_end<double>& e = lanes.ends[i];
+    same = same && same_bits(e.state.tau, end.state.tau) && same_bits(e.state.w, end.state.w) && e.steps == end.steps &&
+           e.last == end.last;
+    if (!same) ++differing;
+  }
+  return differing;
+}
+
+class LaneOrbits : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!lane_orbits_available())
+      GTEST_SKIP() << "this processor has no x86-64-v4 lanes: lane_orbits is the scalar one";
+  }
+};
+
+// Fig. 5's range of kappa (below 1 the ball never lifts off; above, chaos and chattering) under
+// each accumulation policy; every step kept, so a lane's first wrong bit shows at once.
+TEST_F(LaneOrbits, EveryStepOfFig5OrbitsIsTheScalarOnes) {
+  for (zeno_policy policy : {zeno_policy::resolve, zeno_policy::stall, zeno_policy::underflow}) {
+    brute_force_settings<double> s;
+    s.kappa = linear_grid<double>{0.3, 2.2, 24};
+    s.r = 0.8;
+    std::vector<zeno_map<double>> maps;
+    for (std::int64_t k = 0; k < s.kappa.n; ++k) {
+      maps.emplace_back(impact_map<double>{parameters<double>(s.kappa[k], s.r)}, policy);
+    }
+    std::vector<lane_orbit> orbits;
+    for (std::int64_t k = 0; k < s.kappa.n; ++k) {
+      for (std::int64_t ic = 0; ic < 5; ++ic) {
+        orbits.push_back({&maps[static_cast<std::size_t>(k)], brute_force_initial_condition(s, ic), 3000});
+      }
+    }
+    EXPECT_EQ(differing_orbits(orbits, 0, 3000), 0) << "policy " << static_cast<int>(policy);
+  }
+}
+
+// Starts the lanes hand to the scalar map (w = 0, D and A phases, a far flight, an escape, a
+// grazing-prone kappa = 1 exactly), whole periods in tau, and orbits of 0 and 1 steps.
+TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
+  std::vector<zeno_map<double>> maps;
+  for (double kappa : {1.0, 1.3, 1.8, 4.5}) {
+    maps.emplace_back(impact_map<double>{parameters<double>(kappa, 0.8)}, zeno_policy::resolve);
+  }
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<lane_orbit> orbits;
+  for (const zeno_map<double>& z : maps) {
+    const phase_geometry<double>& g = z.phases();
+    for (const impact_state<double>& x : std::vector<impact_state<double>>{{g.tau_d, 0.0},
+                                                                           {g.tau_a, 0.5},
+                                                                           {g.tau_d + 7, 1e-3},
+                                                                           {0.25, 0.0},
+                                                                           {0.1, 300.0},
+                                                                           {-5.75, 2.0},
+                                                                           {0.6, 1e20}}) {
+      for (std::int64_t steps : {0, 1, 400}) orbits.push_back({&z, x, steps});
+    }
+    for (int i = 0; i < 40; ++i) orbits.push_back({&z, {4 * u(rng) - 2, std::pow(10.0, 6 * u(rng) - 5)}, 500});
+  }
+  EXPECT_EQ(differing_orbits(orbits, 0, 500), 0);
+}
+
+// The diagram itself, on lanes and on the scalar iteration, with threads.
+TEST_F(LaneOrbits, BruteForceDiagramIsTheScalarOne) {
+  brute_force_settings<double> s;
+  s.kappa = linear_grid<double>{0.9, 2.0, 30};
+  s.r = 0.8;
+  s.transient = 500;
+  s.record = 7;
+  s.initial_conditions = 3;
+  const brute_force_diagram<double> lanes = brute_force(s, sweep_workers{2}, [](std::int64_t, std::int64_t) {});
+  s.lanes = false;
+  const brute_force_diagram<double> scalar = brute_force(s, sweep_workers{1}, [](std::int64_t, std::int64_t) {});
+  ASSERT_EQ(lanes.points.size(), scalar.points.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < lanes.points.size(); ++i) {
+    const diagram_point<double>& a = lanes.points[i];
+    const diagram_point<double>& b = scalar.points[i];
+    if (!same_bits(a.flight_time, b.flight_time) || !same_bits(a.phase, b.phase) || !same_bits(a.w, b.w) ||
+        a.what != b.what) {
+      ++differing;
+    }
+  }
+  EXPECT_EQ(differing, 0);
+}
+
+}  // namespace
