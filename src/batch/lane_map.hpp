@@ -102,7 +102,9 @@ struct lane_flight {
     const lane_double sin_y = 2 * sp * cp;
     const lane_double versine = 2 * sp * sp;
     const lane_mask direct = abs(y) >= 0.5;
-    const lane_point far = evaluate(s, sin_y, versine);
+    // evaluate()'s gap and rate where 2 pi s >= 1/2, the series' below; the rest is complete()'s.
+    const lane_double far_forcing = k.kappa_over_two_pi_sq * (cos0 * (sin_y - y) - sin0 * versine);
+    const lane_double rise = s * (v - s) + far_forcing;
     // The series of (sin y - y) / y from the first coefficient the later ones leave unchanged.
     const int terms = k.series_terms;
     const lane_double y2 = y * y;
@@ -122,13 +124,7 @@ struct lane_flight {
     const lane_double versine_over_s = 2 * sp * (sp / s);
     const lane_double forcing = k.kappa_over_two_pi_sq * (cos0 * two_pi_d * sin_defect - sin0 * versine_over_s);
     const lane_double rate = v - s + forcing;
-    const lane_point near = complete(s, 0.0 + rate * s, rate, sin_y, versine);
-    return {s,
-            select(direct, far.gap_rate, near.gap_rate),
-            select(direct, far.gap, near.gap),
-            far.velocity,
-            far.acceleration,
-            far.jerk};
+    return complete(s, select(direct, 0.0 + rise, 0.0 + rate * s), select(direct, rise / s, rate), sin_y, versine);
   }
 
   lane_point at_known_phase(const lane_double& s, const lane_double& sin_end, const lane_double& cos_end,
@@ -161,30 +157,47 @@ struct lane_flight {
   }
   lane_double four_pi_sq() const { return splat(4 * pi_d * pi_d); }
 
-  lane_point near(const lane_point& p, const lane_double& d) const {
+  // On the lanes in `want` (the others' results are meaningless).
+  lane_point near(const lane_point& p, const lane_double& d, const lane_mask& want) const {
     const lane_mask taylor = abs(d) < k.taylor_step_limit;
-    const lane_double fps = four_pi_sq();
-    const lane_double fourth = -fps * (p.acceleration + 2);
-    const lane_double fifth = -fps * p.jerk;
-    const lane_double sixth = -fps * fourth;
-    const turned_forcing t = turned(p, d);
-    lane_point q;
-    q.s = p.s + d;
-    q.gap = select(
-        taylor,
-        p.gap + d * (p.velocity + d * (p.acceleration / 2 + d * (p.jerk / 6 + d * (fourth / 24 + d * (fifth / 120))))),
-        p.gap + d * (p.velocity - t.kappa_cos / pi_d - d) + t.rise / (pi_d * two_pi_d));
-    q.velocity =
-        select(taylor, p.velocity + d * (p.acceleration + d * (p.jerk / 2 + d * (fourth / 6 + d * (fifth / 24)))),
-               p.velocity - 2 * d + t.turn / pi_d);
-    q.acceleration =
-        select(taylor, p.acceleration + d * (p.jerk + d * (fourth / 2 + d * (fifth / 6))), p.acceleration - 2 * t.rise);
-    q.jerk = select(taylor, p.jerk + d * (fourth + d * (fifth / 2 + d * (sixth / 6))), p.jerk - 2 * two_pi_d * t.turn);
+    lane_point q{p.s + d, splat(0.0), splat(0.0), splat(0.0), splat(0.0), splat(0.0)};
+    if (any(want & taylor)) {
+      const lane_double fps = four_pi_sq();
+      const lane_double fourth = -fps * (p.acceleration + 2);
+      const lane_double fifth = -fps * p.jerk;
+      const lane_double sixth = -fps * fourth;
+      q.gap = p.gap +
+              d * (p.velocity + d * (p.acceleration / 2 + d * (p.jerk / 6 + d * (fourth / 24 + d * (fifth / 120)))));
+      q.velocity = taylor_velocity(p, d, fourth, fifth);
+      q.acceleration = p.acceleration + d * (p.jerk + d * (fourth / 2 + d * (fifth / 6)));
+      q.jerk = p.jerk + d * (fourth + d * (fifth / 2 + d * (sixth / 6)));
+    }
+    if (any(want & ~taylor)) {
+      const turned_forcing t = turned(p, d);
+      q.gap = select(taylor, q.gap, p.gap + d * (p.velocity - t.kappa_cos / pi_d - d) + t.rise / (pi_d * two_pi_d));
+      q.velocity = select(taylor, q.velocity, p.velocity - 2 * d + t.turn / pi_d);
+      q.acceleration = select(taylor, q.acceleration, p.acceleration - 2 * t.rise);
+      q.jerk = select(taylor, q.jerk, p.jerk - 2 * two_pi_d * t.turn);
+    }
     q.gap_rate = (q.gap - 0.0) / q.s;
     return q;
   }
 
-  lane_double velocity_after(const lane_point& p, const lane_double& d) const { return near(p, d).velocity; }
+  lane_double taylor_velocity(const lane_point& p, const lane_double& d, const lane_double& fourth,
+                              const lane_double& fifth) const {
+    return p.velocity + d * (p.acceleration + d * (p.jerk / 2 + d * (fourth / 6 + d * (fifth / 24))));
+  }
+
+  lane_double velocity_after(const lane_point& p, const lane_double& d, const lane_mask& want) const {
+    const lane_mask taylor = abs(d) < k.taylor_step_limit;
+    lane_double v = splat(0.0);
+    if (any(want & taylor)) {
+      const lane_double fps = four_pi_sq();
+      v = taylor_velocity(p, d, -fps * (p.acceleration + 2), -fps * p.jerk);
+    }
+    if (any(want & ~taylor)) v = select(taylor, v, p.velocity - 2 * d + turned(p, d).turn / pi_d);
+    return v;
+  }
 
   lane_double duration_bound() const { return v + k.kappa_over_pi + k.sqrt_kappa_over_pi; }
 
@@ -259,7 +272,7 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
     const lane_double end = select(d < 0.0, full_one.s + d, full_one.s);
     const lane_mask carried = (two_pi_d * end >= 0.5) & (abs(d) <= 0.125);
     const lane_mask fresh = active & ~carried;
-    last = f.near(full_one, d);
+    last = select(active, f.near(full_one, d, active), last);  // a converged lane keeps its last evaluation
     if (any(fresh)) {
       const lane_point p = f.at(x, fresh);
       full_one = select(fresh, p, full_one);
@@ -270,7 +283,10 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
     const lane_double fourth = -f.four_pi_sq() * (last.acceleration + 2);
     const lane_double inverse = 1.0 / x;
     const lane_mask finite_inverse = is_finite(inverse);
-    auto over_s = [&](const lane_double& v) { return select(finite_inverse, v * inverse, v / x); };
+    const bool divides = any(active & ~finite_inverse);
+    auto over_s = [&](const lane_double& v) {
+      return divides ? select(finite_inverse, v * inverse, v / x) : v * inverse;
+    };
     const lane_double slope = over_s(last.velocity - last.gap_rate);
     const lane_double curvature = over_s(last.acceleration - 2 * slope);
     const lane_double third = over_s(last.jerk - 3 * curvature);
@@ -308,8 +324,10 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
     converged |= done;
     active &= ~done;
     const lane_mask bisects = ~is_finite(next) | ~((next > lo) & (next < hi)) | ~(step <= previous_step / 2);
-    next = select(bisects, bisect(lo, hi), next);
-    step = select(bisects, abs(next - x), step);
+    if (any(active & bisects)) {
+      next = select(bisects, bisect(lo, hi), next);
+      step = select(bisects, abs(next - x), step);
+    }
     previous_step = select(active, step, previous_step);
     root = select(active, next, root);
     const lane_mask stuck = active & ((hi - lo <= rel * abs(hi)) | (next == x));
@@ -318,7 +336,7 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
     x = select(active, next, x);
   }
   failed |= ~converged;
-  return {root, f.velocity_after(last, root - last.s), hi, full};
+  return {root, f.velocity_after(last, root - last.s, converged), hi, full};
 }
 
 // hermite_guess (first_landing.hpp).

@@ -13,6 +13,10 @@
 // (CHATTER_LANES_TARGET), so that no inline function here is shared with other code.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "lane_model.hpp"
 
@@ -48,17 +52,42 @@ inline lane_double abs(const lane_double& x) {
   return (lane_double)magnitude;
 }
 
+#if defined(__AVX512F__)
+// f on each 512-bit register of x.
+template <class Function>
+lane_double per_register(const lane_double& x, Function&& f) {
+  static_assert(lane_count % 8 == 0);
+  lane_double r;
+  for (int i = 0; i < lane_count; i += 8) {
+    __m512d part;
+    std::memcpy(&part, reinterpret_cast<const double*>(&x) + i, sizeof part);
+    part = f(part);
+    std::memcpy(reinterpret_cast<double*>(&r) + i, &part, sizeof part);
+  }
+  return r;
+}
+#endif
+
 inline lane_double floor(const lane_double& x) {
+#if defined(__AVX512F__)
+  return per_register(
+      x, [](__m512d p) { return _mm512_mask_roundscale_pd(p, 0xff, p, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); });
+#else
   lane_double r{};
   for (int i = 0; i < lane_count; ++i) r[i] = std::floor(x[i]);
   return r;
+#endif
 }
 
 // For arguments >= 0 (callers select a harmless value for the lanes that do not use the root).
 inline lane_double sqrt(const lane_double& x) {
+#if defined(__AVX512F__)
+  return per_register(x, [](__m512d p) { return _mm512_mask_sqrt_pd(p, 0xff, p); });
+#else
   lane_double r{};
   for (int i = 0; i < lane_count; ++i) r[i] = __builtin_sqrt(x[i]);
   return r;
+#endif
 }
 
 inline lane_mask is_finite(const lane_double& x) { return abs(x) <= splat(1.7976931348623157e308); }
