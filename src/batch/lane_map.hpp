@@ -29,19 +29,53 @@ inline void sin_cos_pi(const lane_double& x, lane_double& s, lane_double& c, lan
   lane_double sr;
   lane_double cr;
   chatter::detail::sin_cos_pi_kernel(r, sr, cr);
-  const lane_mask quadrant = __builtin_convertvector(2 * half_turns, lane_mask) & 3;
-  const lane_mask swap = (quadrant & 1) != 0;
-  const lane_double sin_sign = select((quadrant & 2) != 0, splat(-1.0), splat(1.0));
-  const lane_double cos_sign = select(((quadrant + 1) & 2) != 0, splat(-1.0), splat(1.0));
+  const lane_int quadrant = to_int(2 * half_turns);  // its two low bits
+  const lane_mask swap = has_bit(quadrant, 1);
+  const lane_double sin_sign = select(has_bit(quadrant, 2), splat(-1.0), splat(1.0));
+  const lane_double cos_sign = select(has_bit(plus(quadrant, 1), 2), splat(-1.0), splat(1.0));
   s = sin_sign * select(swap, cr, sr);
   c = cos_sign * select(swap, sr, cr);
+}
+
+// The model's constants in registers.
+struct model_lanes {
+  const lane_model& model;
+  lane_double kappa, r;
+  lane_double kappa_over_pi, kappa_over_two_pi_sq, sqrt_kappa_over_pi, taylor_step_limit, cancellation_floor;
+  lane_double taylor_factors[5];
+  lane_mask lifts_off;
+  lane_double tau_d, tau_a, lift_off_length, sticking_length, sin_boundary, cos_detachment;
+  lane_double resolvable;
+  lane_mask uses_tail;
+};
+
+inline model_lanes load(const lane_model& m) {
+  return {m,
+          load(m.kappa),
+          load(m.r),
+          load(m.kappa_over_pi),
+          load(m.kappa_over_two_pi_sq),
+          load(m.sqrt_kappa_over_pi),
+          load(m.taylor_step_limit),
+          load(m.cancellation_floor),
+          {load(m.taylor_factors[0]), load(m.taylor_factors[1]), load(m.taylor_factors[2]), load(m.taylor_factors[3]),
+           load(m.taylor_factors[4])},
+          load(m.lifts_off),
+          load(m.tau_d),
+          load(m.tau_a),
+          load(m.lift_off_length),
+          load(m.sticking_length),
+          load(m.sin_boundary),
+          load(m.cos_detachment),
+          load(m.resolvable),
+          load(m.uses_tail)};
 }
 
 // Per lane: the next state, the flight time and the evaluations, as step_result<double> has
 // them, for the lanes not in `fallback` (whose step the caller takes with the scalar map).
 struct lane_step {
   lane_double tau, w, flight_time;
-  lane_mask evaluations;
+  lane_int evaluations;
   lane_mask fallback;
 };
 
@@ -68,7 +102,7 @@ inline lane_point select(const lane_mask& m, const lane_point& yes, const lane_p
 
 // flight<double> from an impact (gap 0), one lane each.
 struct lane_flight {
-  const lane_model& k;
+  const model_lanes& k;
   lane_double v, sin0, cos0, c0;
   lane_mask& fallback;
 
@@ -106,18 +140,18 @@ struct lane_flight {
     const lane_double far_forcing = k.kappa_over_two_pi_sq * (cos0 * (sin_y - y) - sin0 * versine);
     const lane_double rise = s * (v - s) + far_forcing;
     // The series of (sin y - y) / y from the first coefficient the later ones leave unchanged.
-    const int terms = k.series_terms;
+    const int terms = k.model.series_terms;
     const lane_double y2 = y * y;
     lane_mask cut = splat_mask(true);
-    lane_mask top = splat_mask(false) + (terms - 1);
+    lane_int top = splat_int(terms - 1);
     for (int t = terms - 1; t > 0; --t) {
-      cut &= y2 < k.series_exact_below[t - 1];
-      top += cut;  // -1 per cut
+      cut &= y2 < k.model.series_exact_below[t - 1];
+      top = minus_one(top, cut);
     }
-    lane_double sum = splat(k.series_c[terms - 1]);
+    lane_double sum = splat(k.model.series_c[terms - 1]);
     for (int j = terms - 2; j >= 0; --j) {
-      const double cj = k.series_c[j];
-      sum = select(top > j, cj + y2 * sum, splat(cj));
+      const double cj = k.model.series_c[j];
+      sum = select(greater(top, j), cj + y2 * sum, splat(cj));
     }
     const lane_double sin_defect = y2 * sum;
     fallback |= want & ~direct & (abs(v) + s * s < k.cancellation_floor * s);  // flight::near_zero_of_c
@@ -190,13 +224,13 @@ struct lane_flight {
 
   lane_double velocity_after(const lane_point& p, const lane_double& d, const lane_mask& want) const {
     const lane_mask taylor = abs(d) < k.taylor_step_limit;
-    lane_double v = splat(0.0);
+    lane_double velocity = splat(0.0);
     if (any(want & taylor)) {
       const lane_double fps = four_pi_sq();
-      v = taylor_velocity(p, d, -fps * (p.acceleration + 2), -fps * p.jerk);
+      velocity = taylor_velocity(p, d, -fps * (p.acceleration + 2), -fps * p.jerk);
     }
-    if (any(want & ~taylor)) v = select(taylor, v, p.velocity - 2 * d + turned(p, d).turn / pi_d);
-    return v;
+    if (any(want & ~taylor)) velocity = select(taylor, velocity, p.velocity - 2 * d + turned(p, d).turn / pi_d);
+    return velocity;
   }
 
   lane_double duration_bound() const { return v + k.kappa_over_pi + k.sqrt_kappa_over_pi; }
@@ -242,7 +276,7 @@ struct lane_flight {
 // scalar solver treats apart (subnormal slopes), are added to `failed`.
 struct lane_landing {
   lane_double s, velocity, bracket_hi;
-  lane_mask full;  // full evaluations
+  lane_int full;  // full evaluations
 };
 
 inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_double lo, lane_double hi,
@@ -259,7 +293,7 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
   lane_double root = x;
   lane_point full_one{};
   lane_point last{};
-  lane_mask full = splat_mask(false);
+  lane_int full = splat_int(0);
   lane_mask converged = splat_mask(false);
   const int budget = 4 * 50 + 64;
   for (int evaluation = 0; any(active); ++evaluation) {
@@ -277,7 +311,7 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
       const lane_point p = f.at(x, fresh);
       full_one = select(fresh, p, full_one);
       last = select(fresh, p, last);
-      full -= fresh;  // +1 per fresh lane
+      full = plus_one(full, fresh);
     }
     // landing_sample
     const lane_double fourth = -f.four_pi_sq() * (last.acceleration + 2);
@@ -372,10 +406,11 @@ inline lane_double hermite_guess(const lane_double& a, const lane_double& gap_a,
 }  // namespace lanes
 
 // One step of zeno_map<double> on every lane in `live`.
-inline lane_step zeno_forward(const lane_model& k, const lane_double& tau, const lane_double& w,
+inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, const lane_double& w,
                               const lane_mask& live) {
+  const model_lanes k = load(model);
   using lanes::lane_flight;
-  lane_step out{tau, w, splat(0.0), splat_mask(false), ~live};
+  lane_step out{tau, w, splat(0.0), splat_int(0), ~live};
   lane_mask& fallback = out.fallback;
   // check_state, the tail's test (chattering_tail) and resolves.
   fallback |= ~is_finite(tau) | ~is_finite(w) | ~(w > 0.0);
@@ -386,8 +421,8 @@ inline lane_step zeno_forward(const lane_model& k, const lane_double& tau, const
   const lane_mask tail_candidates = ~fallback & k.uses_tail & (q_low * q_low < 0x1p-52);
   if (any(tail_candidates)) {
     for (int i = 0; i < lane_count; ++i) {
-      if (tail_candidates[i] && takes_chattering_tail(*k.maps[i], impact_state<double>{tau[i], w[i]})) {
-        fallback[i] = -1;
+      if (tail_candidates.test(i) && takes_chattering_tail(*k.model.maps[i], impact_state<double>{tau[i], w[i]})) {
+        fallback.set(i, true);
       }
     }
   }
@@ -418,7 +453,7 @@ inline lane_step zeno_forward(const lane_model& k, const lane_double& tau, const
 
   // first_landing
   const lane_double s_end = f.duration_bound() * (1 + 16 * 0x1p-52);
-  lane_mask evaluations = splat_mask(false);
+  lane_int evaluations = splat_int(0);
   lane_double a = splat(0.0);
   lane_double gap_a = splat(0.0);
   lane_double velocity_a = v;
@@ -496,7 +531,7 @@ inline lane_step zeno_forward(const lane_model& k, const lane_double& tau, const
     const lane_mask evaluated = walking & (b > a);
     const lanes::lane_point fb =
         f.at_known_phase(b, k.sin_boundary, select(concave, k.cos_detachment, -k.cos_detachment), evaluated);
-    evaluations -= evaluated;
+    evaluations = plus_one(evaluations, evaluated);
     {
       const lane_mask lands = evaluated & (fb.gap <= 0.0);
       const lane_mask at_start = (a == 0.0);
@@ -535,7 +570,7 @@ inline lane_step zeno_forward(const lane_model& k, const lane_double& tau, const
         const lane_mask ends_concave = jump_odd != starts_concave;
         const lanes::lane_point fj = f.at_known_phase(jump_end, k.sin_boundary,
                                                       select(ends_concave, k.cos_detachment, -k.cos_detachment), jumps);
-        evaluations -= jumps;
+        evaluations = plus_one(evaluations, jumps);
         a = select(jumps, jump_end, a);
         gap_a = select(jumps, fj.gap, gap_a);
         velocity_a = select(jumps, fj.velocity, velocity_a);
@@ -561,7 +596,7 @@ inline lane_step zeno_forward(const lane_model& k, const lane_double& tau, const
   out.tau = tau + l.s;
   out.w = k.r * (0.0 - velocity);
   out.flight_time = l.s;
-  out.evaluations = evaluations + l.full;
+  out.evaluations = plus(evaluations, l.full);
   // zeno_map: a state below the underflow level is an accumulation point.
   fallback |= (out.w > 0.0) & (out.w < 0x1p-1022);
   return out;

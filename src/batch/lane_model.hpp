@@ -10,21 +10,29 @@
 
 namespace chatter::detail {
 
+// Lanes a batch unit advances together: one 512-bit register of doubles. (Two or more registers,
+// which the lanes support, measured slower in bench_brute_force: the searches' loops run for the
+// slowest of more lanes, and the registers do not hold twice the values.)
 inline constexpr int lane_count = 8;
 
-using lane_double = double __attribute__((vector_size(8 * lane_count)));
-using lane_mask = std::int64_t __attribute__((vector_size(8 * lane_count)));
+// One double or one flag per lane, in memory (the batch units load them into registers).
+struct alignas(64) lane_values {
+  double v[lane_count];
+};
+struct lane_flags {
+  bool v[lane_count];
+};
 
 // zeno_map<double>'s constants (flight_constants, phase_geometry, impact_map::resolvable), one
 // lane each, and the series of (sin y - y) / y (flight.hpp), the same for all.
 struct lane_model {
-  lane_double kappa, r;
-  lane_double kappa_over_pi, kappa_over_two_pi_sq, sqrt_kappa_over_pi, taylor_step_limit, cancellation_floor;
-  lane_double taylor_factors[5];
-  lane_mask lifts_off;
-  lane_double tau_d, tau_a, lift_off_length, sticking_length, sin_boundary, cos_detachment;
-  lane_double resolvable;
-  lane_mask uses_tail;  // the policy is resolve or stall: deep chattering ends in the tail
+  lane_values kappa, r;
+  lane_values kappa_over_pi, kappa_over_two_pi_sq, sqrt_kappa_over_pi, taylor_step_limit, cancellation_floor;
+  lane_values taylor_factors[5];
+  lane_flags lifts_off;
+  lane_values tau_d, tau_a, lift_off_length, sticking_length, sin_boundary, cos_detachment;
+  lane_values resolvable;
+  lane_flags uses_tail;  // the policy is resolve or stall: deep chattering ends in the tail
   const zeno_map<double>* maps[lane_count];
   static constexpr int max_series_terms = 8;
   int series_terms;

@@ -28,7 +28,7 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
   auto end_orbit = [&](int i, const orbit_end<double>& e) {
     out.ends[lanes[i].orbit] = e;
     lanes[i].orbit = -1;
-    live[i] = 0;
+    live.set(i, false);
   };
   auto refill = [&](int i) {
     while (lanes[i].orbit < 0 && next < count) {
@@ -43,18 +43,18 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
       set_lane(model, i, *o.map);
       tau[i] = o.start.tau - lanes[i].periods;
       w[i] = o.start.w;
-      live[i] = -1;
+      live.set(i, true);
     }
   };
   for (int i = 0; i < lane_count; ++i) refill(i);
   while (any(live)) {
     const lane_step s = zeno_forward(model, tau, w, live);
     for (int i = 0; i < lane_count; ++i) {
-      if (!live[i]) continue;
+      if (!live.test(i)) continue;
       lane& l = lanes[i];
       const impact_state<double> x{tau[i], w[i]};
       step_result<double> r =
-          s.fallback[i] != 0
+          s.fallback.test(i)
               ? scalar_zeno_step(*model.maps[i], x)
               : step_result<double>{
                     {s.tau[i], s.w[i]}, event::flight, s.flight_time[i], static_cast<int>(s.evaluations[i])};
