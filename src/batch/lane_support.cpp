@@ -68,7 +68,11 @@ bool lane_orbits_available() {
 #if defined(CHATTER_HAVE_LANES_X86_64_V4)
   // pi and 2 pi as the lanes write them (lane_map.hpp).
   static const bool constants_agree = pi<double>() == 0x1.921fb54442d18p+1 && two_pi<double>() == 0x1.921fb54442d18p+2;
-  return constants_agree && __builtin_cpu_supports("x86-64-v4");
+  // x86-64-v4, by its features (clang knows no level names here).
+  static const bool v4 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                         __builtin_cpu_supports("avx512vl");
+  return constants_agree && v4;
 #else
   return false;
 #endif

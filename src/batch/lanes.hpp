@@ -66,7 +66,7 @@ inline lane_mask splat_mask(bool on) {
   return m;
 }
 inline lane_double load(const lane_values& values) {
-  CHATTER_LANES_EACH(lane_double, _mm512_load_pd(values.v + 8 * j));
+  CHATTER_LANES_EACH(lane_double, _mm512_load_pd(values.v + std::ptrdiff_t{8} * j));
 }
 inline lane_mask load(const lane_flags& flags) {
   lane_mask m = splat_mask(false);
