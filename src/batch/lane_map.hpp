@@ -139,6 +139,7 @@ struct lane_flight {
     // evaluate()'s gap and rate where 2 pi s >= 1/2, the series' below; the rest is complete()'s.
     const lane_double far_forcing = k.kappa_over_two_pi_sq * (cos0 * (sin_y - y) - sin0 * versine);
     const lane_double rise = s * (v - s) + far_forcing;
+    if (!any(want & ~direct)) return complete(s, 0.0 + rise, rise / s, sin_y, versine);
     // The series of (sin y - y) / y from the first coefficient the later ones leave unchanged.
     const int terms = k.model.series_terms;
     const lane_double y2 = y * y;
@@ -158,6 +159,7 @@ struct lane_flight {
     const lane_double versine_over_s = 2 * sp * (sp / s);
     const lane_double forcing = k.kappa_over_two_pi_sq * (cos0 * two_pi_d * sin_defect - sin0 * versine_over_s);
     const lane_double rate = v - s + forcing;
+    if (!any(want & direct)) return complete(s, 0.0 + rate * s, rate, sin_y, versine);
     return complete(s, select(direct, 0.0 + rise, 0.0 + rate * s), select(direct, rise / s, rate), sin_y, versine);
   }
 
@@ -306,7 +308,8 @@ inline lane_landing landing_search(const lane_flight& f, lane_mask active, lane_
     const lane_double end = select(d < 0.0, full_one.s + d, full_one.s);
     const lane_mask carried = (two_pi_d * end >= 0.5) & (abs(d) <= 0.125);
     const lane_mask fresh = active & ~carried;
-    last = select(active, f.near(full_one, d, active), last);  // a converged lane keeps its last evaluation
+    if (any(active & carried))
+      last = select(active, f.near(full_one, d, active & carried), last);  // a converged lane keeps its last evaluation
     if (any(fresh)) {
       const lane_point p = f.at(x, fresh);
       full_one = select(fresh, p, full_one);
@@ -537,15 +540,19 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
       const lane_mask at_start = (a == 0.0);
       solve_from_start(lands & concave & at_start, b, b);
       const lane_double curvature_a = select(at_start, -2 * (1 + k.kappa * f.sin0), splat(0.0));
-      const lane_double guess = lanes::hermite_guess(a, gap_a, velocity_a, curvature_a, b, fb.gap, fb.velocity);
-      ask(lands & concave & ~at_start, a, b, guess, splat_mask(false));
+      if (any(lands & concave & ~at_start)) {
+        const lane_double guess = lanes::hermite_guess(a, gap_a, velocity_a, curvature_a, b, fb.gap, fb.velocity);
+        ask(lands & concave & ~at_start, a, b, guess, splat_mask(false));
+      }
       const lane_mask downwards = evaluated & ~concave & (velocity_a < 0.0);
       ask(downwards & lands, a, b, a, splat_mask(false));
       const lane_mask minimum = downwards & ~lands & (fb.velocity > 0.0);
-      const lane_double x_t = (fb.gap - gap_a + velocity_a * a - fb.velocity * b) / (velocity_a - fb.velocity);
-      const lane_double resolution = 16 * 0x1p-52 * f.gap_scale(b);
-      const lane_double tangent_floor = gap_a + velocity_a * (x_t - a);
-      fallback |= minimum & ~(tangent_floor > resolution);  // the gap's minimum is searched there
+      if (any(minimum)) {
+        const lane_double x_t = (fb.gap - gap_a + velocity_a * a - fb.velocity * b) / (velocity_a - fb.velocity);
+        const lane_double resolution = 16 * 0x1p-52 * f.gap_scale(b);
+        const lane_double tangent_floor = gap_a + velocity_a * (x_t - a);
+        fallback |= minimum & ~(tangent_floor > resolution);  // the gap's minimum is searched there
+      }
       walking &= ~request & ~fallback;
     }
     a = select(evaluated & walking, b, a);
