@@ -3,15 +3,18 @@
 // zeno_map<double>, the iteration the lanes reproduce.
 #include "chatter/batch/lane_orbits.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "chatter/analysis/brute_force.hpp"
+#include "chatter/chatter.hpp"
 
 namespace {
 
@@ -112,6 +115,69 @@ TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
     for (int i = 0; i < 40; ++i) orbits.push_back({&z, {4 * u(rng) - 2, std::pow(10.0, 6 * u(rng) - 5)}, 500});
   }
   EXPECT_EQ(differing_orbits(orbits, 0, 500), 0);
+}
+
+// One step of P on lanes against the 50-digit map (as tests/core/impact_map_precision_test.cpp
+// holds double to it): random states, and states 1e-9 in w below and above the grazing set
+// B^1 = P^-1(tau, 0), where P is discontinuous (below the ball dips under the table and lands with
+// w ~ 1e-4 near tau; above it flies on to a much later impact).
+TEST_F(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazingSet) {
+  struct probe {
+    double kappa;
+    impact_state<double> x;
+    double grazing_tau;  // 0: a random state
+    bool dips;
+  };
+  std::vector<probe> probes;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double kappa : {0.8, 1.1, 1.3, 1.8, 3.0}) {
+    for (int i = 0; i < 60; ++i) probes.push_back({kappa, {2 * u(rng) - 1, 4 * u(rng)}, 0, false});
+  }
+  for (double kappa : {1.25, 1.8, 2.5}) {
+    const impact_map<mpfr50> exact(parameters<mpfr50>(mpfr50(kappa), mpfr50(0.8)));
+    const phase_geometry<double> g(kappa);
+    for (int j = 1; j < 8; ++j) {
+      const double tau_g = 3 + g.tau_d + (g.tau_a - g.tau_d) * j / 8;
+      const step_result<mpfr50> b = exact.backward({mpfr50(tau_g), mpfr50(0)});
+      ASSERT_EQ(b.what, event::flight);
+      for (double dw : {-1e-9, 1e-9}) {
+        probes.push_back(
+            {kappa, {static_cast<double>(b.state.tau), static_cast<double>(b.state.w) + dw}, tau_g, dw < 0});
+      }
+    }
+  }
+  std::vector<zeno_map<double>> maps;
+  maps.reserve(probes.size());
+  std::vector<lane_orbit> orbits;
+  for (const probe& p : probes) {
+    maps.emplace_back(impact_map<double>{parameters<double>(p.kappa, 0.8)}, zeno_policy::underflow);
+    orbits.push_back({&maps.back(), p.x, 1});
+  }
+  const run_result lanes = on_lanes(orbits, 0, 1);
+  int dips = 0;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const probe& p = probes[i];
+    ASSERT_EQ(lanes.kept_count[i], 1);
+    const step_result<double>& got = lanes.kept[i];
+    const impact_map<mpfr50> exact(parameters<mpfr50>(mpfr50(p.kappa), mpfr50(0.8)));
+    const step_result<mpfr50> ref = exact.forward({mpfr50(p.x.tau), mpfr50(p.x.w)});
+    // 256 eps relative to the flight, times the conditioning 1 / w' of a near-grazing landing.
+    const double tol = 256 * 0x1p-52 * std::max(1.0, 1.0 / static_cast<double>(ref.state.w));
+    const std::string where = "kappa=" + std::to_string(p.kappa) + " tau=" + std::to_string(p.x.tau);
+    EXPECT_EQ(got.what, ref.what) << where;
+    EXPECT_LT(std::abs(got.flight_time - static_cast<double>(ref.flight_time)),
+              tol * (1 + static_cast<double>(ref.flight_time)))
+        << where;
+    EXPECT_LT(std::abs(got.state.w - static_cast<double>(ref.state.w)), tol * (1 + static_cast<double>(ref.state.w)))
+        << where;
+    if (p.grazing_tau != 0) {
+      const bool dipped = std::abs(got.state.tau - p.grazing_tau) < 1e-3;
+      EXPECT_EQ(dipped, p.dips) << where;
+      dips += dipped ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(dips, 21);
 }
 
 // The diagram itself, on lanes and on the scalar iteration, with threads.
