@@ -15,6 +15,7 @@
 
 #include "chatter/analysis/brute_force.hpp"
 #include "chatter/chatter.hpp"
+#include "core/grazing_set.hpp"
 
 namespace {
 
@@ -120,7 +121,7 @@ TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
 // One step of P on lanes against the 50-digit map (as tests/core/impact_map_precision_test.cpp
 // holds double to it): random states, and states 1e-9 in w below and above the grazing set
 // B^1 = P^-1(tau, 0), where P is discontinuous (below the ball dips under the table and lands with
-// w ~ 1e-4 near tau; above it flies on to a much later impact).
+// w ~ 1e-4 near tau; above it flies on to a much later impact; core/grazing_set.hpp).
 TEST_F(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazingSet) {
   struct probe {
     double kappa;
@@ -135,16 +136,8 @@ TEST_F(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazing
     for (int i = 0; i < 60; ++i) probes.push_back({kappa, {2 * u(rng) - 1, 4 * u(rng)}, 0, false});
   }
   for (double kappa : {1.25, 1.8, 2.5}) {
-    const impact_map<mpfr50> exact(parameters<mpfr50>(mpfr50(kappa), mpfr50(0.8)));
-    const phase_geometry<double> g(kappa);
-    for (int j = 1; j < 8; ++j) {
-      const double tau_g = 3 + g.tau_d + (g.tau_a - g.tau_d) * j / 8;
-      const step_result<mpfr50> b = exact.backward({mpfr50(tau_g), mpfr50(0)});
-      ASSERT_EQ(b.what, event::flight);
-      for (double dw : {-1e-9, 1e-9}) {
-        probes.push_back(
-            {kappa, {static_cast<double>(b.state.tau), static_cast<double>(b.state.w) + dw}, tau_g, dw < 0});
-      }
+    for (const testing_support::grazing_point& b : testing_support::grazing_set_points(kappa)) {
+      for (double dw : {-1e-9, 1e-9}) probes.push_back({kappa, {b.start.tau, b.start.w + dw}, b.tau_g, dw < 0});
     }
   }
   std::vector<zeno_map<double>> maps;

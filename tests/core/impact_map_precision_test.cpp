@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "chatter/chatter.hpp"
+#include "core/grazing_set.hpp"
 
 namespace chatter {
 namespace {
@@ -60,21 +61,17 @@ TEST(Precision, AllTypesAgreeOnRandomStates) {
 }
 
 TEST(Precision, AllTypesAgreeNextToTheGrazingSet) {
-  // B^1 = P^-1(tau, 0): the states whose next impact grazes. One step of P is
+  // B^1 (core/grazing_set.hpp): the states whose next impact grazes. One step of P is
   // discontinuous there; 1e-9 below it the ball dips under the table and lands
   // with w ~ 1e-4, 1e-9 above it flies past to a much later impact. Every
   // precision must land on the same side with the same numbers.
   int dips = 0;
   int passes = 0;
   for (double kappa : {1.25, 1.8, 2.5}) {
-    const impact_map<mpfr50> exact(parameters<mpfr50>(mpfr50(kappa), mpfr50(0.8)));
-    const phase_geometry<double> g(kappa);
-    for (int j = 1; j < 8; ++j) {
-      const double tau_g = 3 + g.tau_d + (g.tau_a - g.tau_d) * j / 8;
-      const step_result<mpfr50> b = exact.backward({mpfr50(tau_g), mpfr50(0)});
-      ASSERT_EQ(b.what, event::flight);
-      const double tau0 = static_cast<double>(b.state.tau);
-      const double w0 = static_cast<double>(b.state.w);
+    for (const testing_support::grazing_point& b : testing_support::grazing_set_points(kappa)) {
+      const double tau_g = b.tau_g;
+      const double tau0 = b.start.tau;
+      const double w0 = b.start.w;
       for (double dw : {-1e-9, 1e-9}) {
         const impact_state<double> x{tau0, w0 + dw};
         const outcome ref = step_in<mpfr50>(kappa, 0.8, x, direction::forward);
