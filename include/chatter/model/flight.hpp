@@ -219,7 +219,7 @@ class flight {
       const Real sixth = -k_->four_pi_sq * fourth;
       q.gap = p.gap +
               d * (p.velocity + d * (p.acceleration / 2 + d * (p.jerk / 6 + d * (fourth / 24 + d * (fifth / 120)))));
-      q.velocity = velocity_after(p, d);
+      q.velocity = taylor_velocity(p, d, fourth, fifth);
       q.acceleration = p.acceleration + d * (p.jerk + d * (fourth / 2 + d * (fifth / 6)));
       q.jerk = p.jerk + d * (fourth + d * (fifth / 2 + d * (sixth / 6)));
     } else {
@@ -245,9 +245,7 @@ class flight {
   Real velocity_after(const flight_point<Real>& p, const Real& d) const {
     using std::abs;
     if (abs(d) < k_->taylor_step_limit) {
-      const Real fourth = -k_->four_pi_sq * (p.acceleration + 2);
-      const Real fifth = -k_->four_pi_sq * p.jerk;
-      return p.velocity + d * (p.acceleration + d * (p.jerk / 2 + d * (fourth / 6 + d * (fifth / 24))));
+      return taylor_velocity(p, d, Real(-k_->four_pi_sq * (p.acceleration + 2)), Real(-k_->four_pi_sq * p.jerk));
     }
     return p.velocity - 2 * d + turned(p, d).turn / k_->pi;
   }
@@ -308,6 +306,11 @@ class flight {
   }
 
  private:
+  // velocity_after's Taylor step, given xi and xi' at p.
+  static Real taylor_velocity(const flight_point<Real>& p, const Real& d, const Real& fourth, const Real& fifth) {
+    return p.velocity + d * (p.acceleration + d * (p.jerk / 2 + d * (fourth / 6 + d * (fifth / 24))));
+  }
+
   // The forcing's sinusoid at p, phi = theta + 2 pi p.s, turned by 2 pi d: kappa cos(phi), and
   // kappa (sin(phi + 2 pi d) - sin(phi)), kappa (cos(phi + 2 pi d) - cos(phi)). kappa sin(phi) and
   // kappa cos(phi) come from p's xi'' and xi''': one sincos of the step alone.

@@ -266,21 +266,26 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   // orbit, which gains a factor 1 / r in velocity per impact, has flights of thousands of periods;
   // a ball dropped from high up falls for sqrt(gap0) periods. The drift term keeps its sign: with
   // cos theta < 0 and a large kappa the ball rises for about kappa / pi periods even from w = 0.
+  // Found where the walk first asks, after its first piece: most flights land before.
   Real far_lo(0);
   Real far_hi(0);
-  {
+  bool far_known = false;
+  auto find_far_bound = [&] {
+    if (far_known) return;
+    far_known = true;
     using std::sqrt;
     const flight_constants<Real>& k = f.constants();
+    const Real& gap0 = f.initial_gap();
     const Real p = v0 - k.kappa_over_pi * f.cos_start();
-    const Real disc = p * p + 4 * (gap_a - k.kappa_over_two_pi_sq * (1 + f.sin_start()));
+    const Real disc = p * p + 4 * (gap0 - k.kappa_over_two_pi_sq * (1 + f.sin_start()));
     // Balls look for a jump only in far flights: each comparison on the way is a decision, which
     // a wide ball may leave open, and an undecided step costs a climb in precision.
-    const bool worth_it = !is_enclosure_v<Real> || certainly_greater(p, Real(8)) || certainly_greater(gap_a, Real(16));
+    const bool worth_it = !is_enclosure_v<Real> || certainly_greater(p, Real(8)) || certainly_greater(gap0, Real(16));
     if (worth_it && certainly_greater(disc, Real(0))) {
       far_lo = max(Real(0), Real((p - sqrt(disc)) / 2));
       far_hi = (p + sqrt(disc)) / 2;
     }
-  }
+  };
   // The last piece end below a time: piece j = 2 m (+ 1 if odd).
   struct piece_target {
     bool known = false;
@@ -445,6 +450,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     if (last_piece) {
       throw error("internal: no landing found before the flight's duration bound");
     }
+    find_far_bound();
     if (certainly_greater(a, far_lo) && certainly_greater(far_hi, a)) {
       // Jump to the last piece end below far_hi, if that skips a piece: nothing in between can be
       // a root. The target is found once per flight.
