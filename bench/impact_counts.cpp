@@ -1,17 +1,22 @@
-// The workloads of bench_impact_map and bench_ball_map as a plain program, for instruction
-// counts under callgrind (scripts/bench-impact-map.sh), where a benchmark library's own loop
-// would blur them:
+// Instruction counts of the impact map on the benchmarks' workloads, for callgrind
+// (scripts/bench-impact-map.sh), which counts only inside measured_steps
+// (--toggle-collect='*measured_steps_entry*'), so that neither the set-up nor a benchmark library's
+// loop enters:
 //
 //   impact_counts TYPE forward|backward KAPPA N
 //
-// forward: N impacts of P from (0, 1) at r = 0.8 (zeno underflow, as bench_impact_map), or for
-// the balls the first N impacts of the detachment trajectory; backward: the same, then P^-1 on
-// each state reached. TYPE: double, long-double, quad, mpfr50, ball100, ball1000. The count of
-// P per impact is (forward N - forward 0) / N, that of P^-1 (backward N - forward N) / N.
+// The floating-point types: N states, every 50th of the double orbit from (0, 1) at r = 0.8
+// under zeno underflow, converted to TYPE (exactly: they are doubles), and P (under underflow)
+// or P^-1 applied once to each. The states do not depend on TYPE nor on the last bits of its
+// solver, as a type's own chaotic orbit would (a change of the last bits moves it into other
+// chattering episodes). The balls: the first N impacts of the detachment trajectory at
+// kappa = 1.8, as bench_ball_map, P or then P^-1 on each state reached. TYPE: double,
+// long-double, quad, mpfr50, ball100, ball1000. Instructions per impact: the count / N.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "chatter/analysis/chattering_entry.hpp"
@@ -21,28 +26,52 @@ namespace {
 
 using namespace chatter;
 
+constexpr long stride = 50;
+
 template <real_number Real>
-std::vector<impact_state<Real>> forward_orbit(const impact_map<Real>& map, impact_state<Real> x, long impacts) {
-  std::vector<impact_state<Real>> orbit;
-  orbit.reserve(static_cast<std::size_t>(impacts));
-  if constexpr (is_enclosure_v<Real>) {
-    for (long n = 0; n < impacts; ++n) orbit.push_back(x = map.forward(x).state);
-  } else {
-    const zeno_map<Real> plain{map, zeno_policy::underflow};
-    for (long n = 0; n < impacts; ++n) orbit.push_back(x = plain(x).state);
+std::vector<impact_state<Real>> sampled_states(double kappa, long n) {
+  const zeno_map<double> plain{impact_map<double>{parameters<double>(kappa, 0.8)}, zeno_policy::underflow};
+  std::vector<impact_state<Real>> states;
+  states.reserve(static_cast<std::size_t>(n));
+  impact_state<double> x{0, 1};
+  for (long i = 0; i < n * stride; ++i) {
+    x = plain(x).state;
+    if (i % stride == stride - 1) states.push_back({Real(x.tau), Real(x.w)});
   }
+  return states;
+}
+
+// The balls' workload: consecutive impacts of P.
+std::vector<impact_state<ball>> ball_orbit(const impact_map<ball>& map, impact_state<ball> x, long n) {
+  std::vector<impact_state<ball>> orbit;
+  orbit.reserve(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) orbit.push_back(x = map.forward(x).state);
   return orbit;
 }
 
-template <real_number Real>
-int run(const impact_map<Real>& map, const impact_state<Real>& start, bool backward, long impacts) {
-  const std::vector<impact_state<Real>> orbit = forward_orbit(map, start, impacts);
+// What callgrind counts: everything below measured_steps_entry. It calls the work through a
+// pointer, so that no part of the work is compiled into it: callgrind's toggle would switch off
+// in a split-off cold part of a function whose name matched as well.
+template <class Work>
+int call_work(void* work) {
+  return (*static_cast<Work*>(work))();
+}
+__attribute__((noipa)) int measured_steps_entry(int (*call)(void*), void* work) { return call(work); }
+template <class Work>
+int measured_steps(Work&& work) {
+  return measured_steps_entry(&call_work<std::remove_reference_t<Work>>, &work);
+}
+
+// The events of one step from each state (summed, so that no step is optimised away).
+template <real_number Real, class Step>
+int step_each(const std::vector<impact_state<Real>>& states, Step&& step) {
   int events = 0;
-  if (backward) {
-    for (const impact_state<Real>& y : orbit) events += static_cast<int>(map.backward(y).what);
-  }
-  // Printed, so that no step is optimised away.
-  std::printf("states=%zu events=%d\n", orbit.size(), events);
+  for (const impact_state<Real>& x : states) events += static_cast<int>(step(x).what);
+  return events;
+}
+
+int report(std::size_t states, int events) {
+  std::printf("states=%zu events=%d\n", states, events);  // printed, so that no step is optimised away
   return 0;
 }
 
@@ -72,13 +101,30 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto floating = [&]<class Real>() {
+    const std::vector<impact_state<Real>> states = sampled_states<Real>(kappa_value, impacts);
     const impact_map<Real> map{parameters<Real>(Real(kappa_value), Real(0.8))};
-    return run<Real>(map, {Real(0), Real(1)}, backward, impacts);
+    const zeno_map<Real> plain{map, zeno_policy::underflow};
+    const int events = measured_steps([&] {
+      return backward ? step_each(states, [&](const impact_state<Real>& x) { return map.backward(x); })
+                      : step_each(states, [&](const impact_state<Real>& x) { return plain(x); });
+    });
+    return report(states.size(), events);
   };
   auto on_balls = [&](unsigned digits) {
     const precision_scope<ball> scope(digits);
     const impact_map<ball> map{parameters<ball>(ball::from_decimal(kappa), ball::from_decimal("0.8"))};
-    return run<ball>(map, resting_before_detachment<ball>(), backward, impacts);
+    if (!backward) {
+      std::vector<impact_state<ball>> orbit;
+      measured_steps([&] {
+        orbit = ball_orbit(map, resting_before_detachment<ball>(), impacts);
+        return 0;
+      });
+      return report(orbit.size(), 0);
+    }
+    const std::vector<impact_state<ball>> orbit = ball_orbit(map, resting_before_detachment<ball>(), impacts);
+    return report(orbit.size(), measured_steps([&] {
+                    return step_each(orbit, [&](const impact_state<ball>& x) { return map.backward(x); });
+                  }));
   };
   if (type == "double") return floating.operator()<double>();
   if (type == "long-double") return floating.operator()<long double>();

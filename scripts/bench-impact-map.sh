@@ -3,9 +3,9 @@
 #  1. instructions per impact of P (callgrind) as the targets define them:
 #     `chatter orbit --kappa K --r 0.8 --tau 0 --w 1 -n 100000 --summary` minus the same with
 #     `-n 1`, at kappa = 1.1 and 1.8;
-#  2. instructions per impact of P and P^-1 on the benchmarks' workloads in every precision
-#     (build/bin/impact_counts under callgrind: counts, not seconds, so the machine's load does not
-#     enter);
+#  2. instructions per impact of P and P^-1 in every precision on fixed states (build/bin/impact_counts
+#     under callgrind, counting only its measured steps: counts, not seconds, so the machine's load
+#     does not enter);
 #  3. impacts per second of the same workloads (build/bin/bench_impact_map, bench_ball_map), each
 #     as a multiple of one dependent sincos timed in the same run: libm's in double for the
 #     floating-point types, Arb's at the same precision for the balls.
@@ -35,17 +35,20 @@ for kappa in 1.1 1.8; do
   echo "kappa = $kappa: $(((many - one) / (impacts - 1)))"
 done
 
-echo "## Instructions per impact, benchmark workloads (impact_counts)"
-# type, impacts counted (fewer where an impact costs more), kappas
+echo "## Instructions per impact on fixed states (impact_counts)"
+measured() {
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect='*measured_steps_entry*' "$@" 2>&1 >/dev/null |
+    awk '/Collected/ { print $4 }'
+}
+# type, states (fewer where an impact costs more), kappas
 while read -r type n kappas; do
   for kappa in $kappas; do
-    none=$(instructions "$counts" "$type" forward "$kappa" 0)
-    forward=$(instructions "$counts" "$type" forward "$kappa" "$n")
-    backward=$(instructions "$counts" "$type" backward "$kappa" "$n")
-    echo "$type, kappa = $kappa: P $(((forward - none) / n)), P^-1 $(((backward - forward) / n))"
+    forward=$(measured "$counts" "$type" forward "$kappa" "$n")
+    backward=$(measured "$counts" "$type" backward "$kappa" "$n")
+    echo "$type, kappa = $kappa: P $((forward / n)), P^-1 $((backward / n))"
   done
 done <<'TYPES'
-double 100000 1.1 1.8
+double 20000 1.1 1.8
 long-double 20000 1.1 1.8
 quad 2000 1.1 1.8
 mpfr50 2000 1.1 1.8
