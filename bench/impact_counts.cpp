@@ -56,7 +56,14 @@ template <class Work>
 int call_work(void* work) {
   return (*static_cast<Work*>(work))();
 }
-__attribute__((noipa)) int measured_steps_entry(int (*call)(void*), void* work) { return call(work); }
+#if defined(__clang__)
+[[gnu::noinline]]
+#else
+[[gnu::noipa]]  // nor cloned for its constant pointer
+#endif
+int measured_steps_entry(int (*call)(void*), void* work) {
+  return call(work);
+}
 template <class Work>
 int measured_steps(Work&& work) {
   return measured_steps_entry(&call_work<std::remove_reference_t<Work>>, &work);
