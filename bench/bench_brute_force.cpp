@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include "chatter/analysis/brute_force.hpp"
+#include "chatter/counted_map.hpp"
 #include "dependent_sincos.hpp"
 
 namespace {
@@ -39,24 +40,15 @@ std::vector<zeno_map<double>> slice_maps(const brute_force_settings<double>& s) 
   return maps;
 }
 
-// zeno_map, counting its steps.
-struct counted_map {
-  const zeno_map<double>* map;
-  std::int64_t* steps;
-  step_result<double> operator()(const impact_state<double>& x) const {
-    ++*steps;
-    return (*map)(x);
-  }
-};
-
 // The steps the diagram takes: its orbits with the transient hidden, on the scalar iteration.
 std::int64_t computed_steps(const brute_force_settings<double>& s) {
   const std::vector<zeno_map<double>> maps = slice_maps(s);
   std::int64_t steps = 0;
   for (const zeno_map<double>& z : maps) {
     for (std::int64_t ic = 0; ic < s.initial_conditions; ++ic) {
-      iterate_periodic_after<double>(counted_map{&z, &steps}, brute_force_initial_condition(s, ic), s.transient,
-                                     s.transient + s.record, [](std::int64_t, const step_result<double>&) {});
+      iterate_periodic_after<double>(counted_zeno_map<double>{&z, &steps}, brute_force_initial_condition(s, ic),
+                                     s.transient, s.transient + s.record,
+                                     [](std::int64_t, const step_result<double>&) {});
     }
   }
   return steps;

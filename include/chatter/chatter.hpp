@@ -2,6 +2,7 @@
 // Everything of the library, with the precisions it is compiled for.
 #include "chatter/accumulation.hpp"
 #include "chatter/ball.hpp"
+#include "chatter/counted_map.hpp"
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
 #include "chatter/io/grid_text.hpp"

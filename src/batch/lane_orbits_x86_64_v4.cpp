@@ -21,6 +21,7 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
     double periods = 0;
     std::int64_t last_passable = 0;  // the hidden steps still watched for a cycle: up to this one
     cycle_watch<double> watch{};
+    std::int64_t computed = 0;  // steps the map took
   };
   lane lanes[lane_count];
   lane_model model{};
@@ -36,6 +37,7 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
   };
   auto end_orbit = [&](int i, const orbit_end<double>& e) {
     out.ends[lanes[i].orbit] = e;
+    if (out.computed != nullptr) out.computed[lanes[i].orbit] = lanes[i].computed;
     lanes[i].orbit = -1;
     live.set(i, false);
   };
@@ -70,6 +72,7 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
               : step_result<double>{
                     {s.tau[i], s.w[i]}, event::flight, s.flight_time[i], static_cast<int>(s.evaluations[i])};
       ++l.n;
+      ++l.computed;
       if (r.what == event::rest || r.what == event::escape || r.what == event::undecided) {
         end_orbit(i, {{l.periods + x.tau, x.w}, l.n - 1, r.what, r.reason});
         refill(i);

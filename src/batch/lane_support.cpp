@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chatter/batch/lane_orbits.hpp"
+#include "chatter/counted_map.hpp"
 #include "chatter/error.hpp"
 #include "chatter/model/flight.hpp"
 #include "lane_model.hpp"
@@ -60,12 +61,14 @@ void scalar_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbi
   for (std::int64_t i = 0; i < count; ++i) {
     const lane_orbit& o = orbits[i];
     out.kept_count[i] = 0;
-    out.ends[i] = iterate_periodic_after<double>(*o.map, o.start, out.after, o.steps,
-                                                 [&](std::int64_t n, const step_result<double>& r) {
+    std::int64_t computed = 0;
+    out.ends[i] = iterate_periodic_after<double>(counted_zeno_map<double>{o.map, &computed}, o.start, out.after,
+                                                 o.steps, [&](std::int64_t n, const step_result<double>& r) {
                                                    if (n <= out.after + out.slots) {
                                                      out.kept[i * out.slots + out.kept_count[i]++] = r;
                                                    }
                                                  });
+    if (out.computed != nullptr) out.computed[i] = computed;
   }
 }
 

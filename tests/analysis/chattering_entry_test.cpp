@@ -6,17 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include "chatter/counted_map.hpp"
 #include "chatter/real_types.hpp"
-#include "core/counted_dynamics.hpp"
 
 namespace chatter {
 namespace {
 
-using counted_dynamics = testing::counted_dynamics<double>;
-
 static_assert(zeno_dynamics<zeno_map<double>, double>);
 static_assert(zeno_dynamics<zeno_map<quad>, quad>);
-static_assert(zeno_dynamics<counted_dynamics, double>);
+static_assert(zeno_dynamics<counted_zeno_map<double>, double>);
 static_assert(!zeno_dynamics<impact_map<double>, double>);  // no policy: the pure map never ends a chattering
 static_assert(!zeno_dynamics<zeno_map<double>, quad>);
 
@@ -41,7 +39,8 @@ TEST(ChatteringEntry, IteratesTheCallersDynamics) {
   // Every step the entry takes is a step of the map it is given: the explicit impacts, then
   // the one that ends in the accumulation point.
   std::int64_t steps = 0;
-  const counted_dynamics counted{dynamics(1.4, zeno_policy::resolve), &steps};
+  const zeno_map<double> map = dynamics(1.4, zeno_policy::resolve);
+  const counted_zeno_map<double> counted{&map, &steps};
   const chattering_entry_result<double> e = chattering_entry(counted, {0.0, 0.05}, 5);
   ASSERT_EQ(e.status, entry_status::entered);
   EXPECT_GT(e.impacts, 10);

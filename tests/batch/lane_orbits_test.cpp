@@ -15,6 +15,7 @@
 
 #include "chatter/analysis/brute_force.hpp"
 #include "chatter/chatter.hpp"
+#include "chatter/counted_map.hpp"
 #include "core/grazing_set.hpp"
 
 namespace {
@@ -27,13 +28,15 @@ struct run_result {
   std::vector<step_result<double>> kept;
   std::vector<std::int64_t> kept_count;
   std::vector<orbit_end<double>> ends;
+  std::vector<std::int64_t> computed;
 };
 
 run_result on_lanes(const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
   run_result r{std::vector<step_result<double>>(orbits.size() * static_cast<std::size_t>(slots)),
-               std::vector<std::int64_t>(orbits.size()), std::vector<orbit_end<double>>(orbits.size())};
+               std::vector<std::int64_t>(orbits.size()), std::vector<orbit_end<double>>(orbits.size()),
+               std::vector<std::int64_t>(orbits.size(), -1)};
   lane_orbits(static_cast<std::int64_t>(orbits.size()), orbits.data(),
-              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data()});
+              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data(), r.computed.data()});
   return r;
 }
 
@@ -109,6 +112,25 @@ TEST_F(LaneOrbits, OrbitsPastHiddenCyclesAreTheScalarOnes) {
     const fig5_orbits o(policy, 40, 4, [](std::int64_t ic) { return std::int64_t{ic == 3 ? 3000 : 3010}; });
     EXPECT_EQ(differing_orbits(o.orbits, 3000, 10), 0) << "policy " << static_cast<int>(policy);
   }
+}
+
+// The lanes pass over the same cycles as iterate_periodic_after: each orbit's computed steps are
+// the scalar count, and on Fig. 5's periodic windows they are far fewer than the orbit's steps.
+TEST_F(LaneOrbits, PassOverTheCyclesTheScalarIterationPassesOver) {
+  const fig5_orbits o(zeno_policy::resolve, 40, 4, [](std::int64_t) { return std::int64_t{3010}; });
+  const run_result lanes = on_lanes(o.orbits, 3000, 10);
+  std::int64_t steps = 0;
+  std::int64_t computed = 0;
+  for (std::size_t i = 0; i < o.orbits.size(); ++i) {
+    const lane_orbit& orbit = o.orbits[i];
+    std::int64_t scalar = 0;
+    iterate_periodic_after<double>(counted_zeno_map<double>{orbit.map, &scalar}, orbit.start, 3000, orbit.steps,
+                                   [](std::int64_t, const step_result<double>&) {});
+    EXPECT_EQ(lanes.computed[i], scalar) << "orbit " << i;
+    steps += orbit.steps;
+    computed += lanes.computed[i];
+  }
+  EXPECT_LT(computed, steps / 2);  // most of Fig. 5's orbits settle on an exact cycle
 }
 
 // Starts the lanes hand to the scalar map (w = 0, D and A phases, a far flight, an escape, a

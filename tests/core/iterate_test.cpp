@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "chatter/counted_map.hpp"
 #include "chatter/real_types.hpp"
-#include "core/counted_dynamics.hpp"
 
 namespace chatter {
 namespace {
@@ -145,8 +145,8 @@ template <class Real>
 std::int64_t hidden_steps_change_nothing(double kappa, zeno_policy policy, impact_state<Real> start, std::int64_t quiet,
                                          std::int64_t steps) {
   std::int64_t calls = 0;
-  const testing::counted_dynamics<Real> map{
-      zeno_map<Real>{impact_map<Real>{parameters<Real>(Real(kappa), Real(0.8))}, policy}, &calls};
+  const zeno_map<Real> zeno{impact_map<Real>{parameters<Real>(Real(kappa), Real(0.8))}, policy};
+  const counted_zeno_map<Real> map{&zeno, &calls};
   std::vector<std::pair<std::int64_t, step_result<Real>>> plain, after;
   const orbit_end<Real> plain_end =
       iterate_periodic<Real>(map, start, steps, [&](std::int64_t n, const step_result<Real>& r) {

@@ -20,13 +20,16 @@ struct lane_orbit {
 // Where the orbits' results go: orbit i keeps its steps n = after + 1 .. after + slots (absolute
 // phases, as iterate_periodic_after's observer sees them) in kept[i * slots ...], their number in
 // kept_count[i] (fewer if the orbit ended early), and its orbit_end in ends[i]. Steps 1 .. after
-// are hidden, so the cycles among them that an orbit repeats exactly are passed over.
+// are hidden, so the cycles among them that an orbit repeats exactly are passed over. If
+// `computed` is given, computed[i] is the number of orbit i's steps that the map took, the others
+// having been passed over: the same as on the scalar iteration.
 struct lane_orbit_outputs {
   std::int64_t after;
   std::int64_t slots;
   step_result<double>* kept;
   std::int64_t* kept_count;
   orbit_end<double>* ends;
+  std::int64_t* computed = nullptr;
 };
 
 // Whether this processor runs the lanes (x86-64-v4: AVX-512 F, BW, CD, DQ, VL). Elsewhere
