@@ -531,7 +531,36 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
       fallback |= walking & last_piece;  // a last convex piece that starts upwards
       walking &= ~last_piece;
     }
-    const lane_mask evaluated = walking & (b > a);
+    // first_landing's jump over far pieces (jump_over_far_pieces), before the piece is evaluated.
+    const lane_mask rises_from_a = (velocity_a > 0.0) | (concave & (gap_a > 0.0));
+    const lane_mask in_far = walking & ((a > far_lo) | ((b > far_lo) & rises_from_a)) & (far_hi > a);
+    lane_mask jumps = splat_mask(false);
+    if (any(in_far)) {
+      const lane_double room = far_hi - first_end;
+      const lane_mask even_lanes = splat_mask(false);
+      const lane_mask odd_lanes = splat_mask(true);
+      lane_double m_even = floor(room);
+      lane_double m_odd = floor(room - second_length);
+      m_even = select(piece_end(m_even, even_lanes) < far_hi, m_even, m_even - 1);
+      m_odd = select(piece_end(m_odd, odd_lanes) < far_hi, m_odd, m_odd - 1);
+      const lane_mask jump_odd = piece_end(m_odd, odd_lanes) > piece_end(m_even, even_lanes);
+      const lane_double m_jump = select(jump_odd, m_odd, m_even);
+      const lane_double jump_end = piece_end(m_jump, jump_odd);
+      jumps = in_far & (jump_end > b);
+      if (any(jumps)) {
+        const lane_mask ends_concave = jump_odd != starts_concave;
+        const lanes::lane_point fj = f.at_known_phase(jump_end, k.sin_boundary,
+                                                      select(ends_concave, k.cos_detachment, -k.cos_detachment), jumps);
+        evaluations = plus_one(evaluations, jumps);
+        a = select(jumps, jump_end, a);
+        gap_a = select(jumps, fj.gap, gap_a);
+        velocity_a = select(jumps, fj.velocity, velocity_a);
+        m = select(jumps, m_jump, m);
+        odd = select(jumps, jump_odd, odd);
+        far_hi = select(jumps, a, far_hi);
+      }
+    }
+    const lane_mask evaluated = walking & ~jumps & (b > a);
     const lanes::lane_point fb =
         f.at_known_phase(b, k.sin_boundary, select(concave, k.cos_detachment, -k.cos_detachment), evaluated);
     evaluations = plus_one(evaluations, evaluated);
@@ -558,34 +587,6 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
     a = select(evaluated & walking, b, a);
     gap_a = select(evaluated & walking, fb.gap, gap_a);
     velocity_a = select(evaluated & walking, fb.velocity, velocity_a);
-    // first_landing's jump to the last piece end below far_hi (jump_target), if that skips a piece.
-    const lane_mask in_far = walking & (a > far_lo) & (far_hi > a);
-    if (any(in_far)) {
-      const lane_double room = far_hi - first_end;
-      const lane_mask even_lanes = splat_mask(false);
-      const lane_mask odd_lanes = splat_mask(true);
-      lane_double m_even = floor(room);
-      lane_double m_odd = floor(room - second_length);
-      m_even = select(piece_end(m_even, even_lanes) < far_hi, m_even, m_even - 1);
-      m_odd = select(piece_end(m_odd, odd_lanes) < far_hi, m_odd, m_odd - 1);
-      const lane_mask jump_odd = piece_end(m_odd, odd_lanes) > piece_end(m_even, even_lanes);
-      const lane_double m_jump = select(jump_odd, m_odd, m_even);
-      const lane_double jump_end = piece_end(m_jump, jump_odd);
-      const lane_double next_end = select(odd, piece_end(m + 1, even_lanes), piece_end(m, odd_lanes));
-      const lane_mask jumps = in_far & (jump_end > next_end);
-      if (any(jumps)) {
-        const lane_mask ends_concave = jump_odd != starts_concave;
-        const lanes::lane_point fj = f.at_known_phase(jump_end, k.sin_boundary,
-                                                      select(ends_concave, k.cos_detachment, -k.cos_detachment), jumps);
-        evaluations = plus_one(evaluations, jumps);
-        a = select(jumps, jump_end, a);
-        gap_a = select(jumps, fj.gap, gap_a);
-        velocity_a = select(jumps, fj.velocity, velocity_a);
-        m = select(jumps, m_jump, m);
-        odd = select(jumps, jump_odd, odd);
-        far_hi = select(jumps, a, far_hi);
-      }
-    }
     m = select(walking & odd, m + 1, m);
     odd = select(walking, ~odd, odd);
     concave = select(walking, odd != starts_concave, concave);

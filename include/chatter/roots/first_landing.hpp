@@ -266,7 +266,7 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   // orbit, which gains a factor 1 / r in velocity per impact, has flights of thousands of periods;
   // a ball dropped from high up falls for sqrt(gap0) periods. The drift term keeps its sign: with
   // cos theta < 0 and a large kappa the ball rises for about kappa / pi periods even from w = 0.
-  // Found where the walk first asks, after its first piece: most flights land before.
+  // Found where the walk first asks, at its first piece end: short flights land before.
   Real far_lo(0);
   Real far_hi(0);
   bool far_known = false;
@@ -277,11 +277,12 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     const flight_constants<Real>& k = f.constants();
     const Real& gap0 = f.initial_gap();
     const Real p = v0 - k.kappa_over_pi * f.cos_start();
-    const Real disc = p * p + 4 * (gap0 - k.kappa_over_two_pi_sq * (1 + f.sin_start()));
     // Balls look for a jump only in far flights: each comparison on the way is a decision, which
     // a wide ball may leave open, and an undecided step costs a climb in precision.
     const bool worth_it = !is_enclosure_v<Real> || certainly_greater(p, Real(8)) || certainly_greater(gap0, Real(16));
-    if (worth_it && certainly_greater(disc, Real(0))) {
+    if (!worth_it) return;
+    const Real disc = p * p + 4 * (gap0 - k.kappa_over_two_pi_sq * (1 + f.sin_start()));
+    if (certainly_greater(disc, Real(0))) {
       far_lo = max(Real(0), Real((p - sqrt(disc)) / 2));
       far_hi = (p + sqrt(disc)) / 2;
     }
@@ -306,9 +307,37 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
   };
   piece_target jump{};
   // Every piece is one evaluation; a flight that would need more than this many (it spans more
-  // periods than the jump above can skip) ends in an error instead of a walk without end.
+  // periods than the jump below can skip) ends in an error instead of a walk without end.
   constexpr std::int64_t max_pieces = 10000000;
   std::int64_t pieces_walked = 0;
+  // Before the piece (a, b] is walked: jump to the last piece end below far_hi instead, if that
+  // lies past b. Nothing up to it can be a root: xi > 0 on (far_lo, far_hi), and on (a, far_lo]
+  // too where a < far_lo < b and xi rises from a (xi(a) > 0, or xi(a) = 0 and xi'(a) > 0) on a
+  // piece that is concave (xi lies above its chord from a to a point past far_lo) or convex
+  // upwards (xi' grows from xi'(a) > 0). So the first piece of a flight need not be looked at.
+  // The target is found once per flight.
+  auto jump_over_far_pieces = [&] {
+    // Balls look from the second piece on: a flight that lands in its first one would pay the
+    // bound's ball operations for nothing.
+    if (is_enclosure_v<Real> && pieces_walked == 0) return false;
+    find_far_bound();
+    const bool rises_from_a = certainly_greater(velocity_a, Real(0)) || (concave && certainly_greater(gap_a, Real(0)));
+    const bool clear_from_a = certainly_greater(a, far_lo) || (certainly_greater(b, far_lo) && rises_from_a);
+    if (!clear_from_a || !certainly_greater(far_hi, a)) return false;
+    if (!jump.known) jump = jump_target(far_hi);
+    if (!certainly_greater(jump.end, b)) return false;
+    const bool ends_concave = jump.odd != pieces.starts_concave;
+    const flight_point<Real> fj = f.at_known_phase(
+        jump.end, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);
+    ++evaluations;
+    a = jump.end;
+    gap_a = fj.gap;
+    velocity_a = fj.velocity;
+    m = jump.m;
+    odd = jump.odd;
+    far_hi = a;  // done: the pieces from here on are walked
+    return true;
+  };
   // A lower end for the root in (0, b] of a concave first piece.
   auto first_piece_lo = [&](const Real& b_) {
     // xi >= v s - (1 + kappa) s^2 everywhere, so the first root is past v / (1 + kappa).
@@ -357,7 +386,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       }
       if (velocity_a < Real(0)) return detail::solve_landing(f, a, b, false, a, tol, evaluations);
     }
-    if (b > a) {
+    if (!last_piece && jump_over_far_pieces()) {
+      // a is now the last piece end below far_hi: on to the piece after it.
+    } else if (b > a) {
       const flight_point<Real> fb =
           last_piece ? f.at(b, 1)
                      : f.at_known_phase(b, pieces.sin_boundary,
@@ -449,25 +480,6 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     }
     if (last_piece) {
       throw error("internal: no landing found before the flight's duration bound");
-    }
-    find_far_bound();
-    if (certainly_greater(a, far_lo) && certainly_greater(far_hi, a)) {
-      // Jump to the last piece end below far_hi, if that skips a piece: nothing in between can be
-      // a root. The target is found once per flight.
-      if (!jump.known) jump = jump_target(far_hi);
-      const Real next_end = odd ? piece_end(Real(m + 1), false) : piece_end(m, true);
-      if (certainly_greater(jump.end, next_end)) {
-        const bool ends_concave = jump.odd != pieces.starts_concave;
-        const flight_point<Real> fj = f.at_known_phase(
-            jump.end, pieces.sin_boundary, ends_concave ? pieces.cos_concave_end : Real(-pieces.cos_concave_end), 1);
-        ++evaluations;
-        a = jump.end;
-        gap_a = fj.gap;
-        velocity_a = fj.velocity;
-        m = jump.m;
-        odd = jump.odd;
-        far_hi = a;  // done: the pieces from here on are walked
-      }
     }
     // On to the next piece.
     if (odd) m += 1;
