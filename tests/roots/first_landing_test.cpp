@@ -114,6 +114,21 @@ TEST(FirstLanding, ExactGrazingIsReportedAsGrazing) {
   }
 }
 
+TEST(FirstLanding, AFirstPieceTheFarBoundClearsIsNotLookedAt) {
+  // kappa = 1.1, from tau = 0.5326 (in S, 0.149 before tau_D) with v = 1.088. The far bound gives
+  // xi > 0 on (0.032, 1.399), so the walk jumps from the start to the last piece end below 1.399
+  // (1.286, the end of the second lift-off piece) without looking at the first piece's end. The
+  // next piece ends past the duration bound (1.77), so it is the last, and the flight lands in it
+  // at 1.4296 after one full evaluation and a carried step: 2 evaluations, where looking at the
+  // first piece end would make 3.
+  const test_flight t{flight_constants<long double>(1.1L), phase_geometry<long double>(1.1L), 0.5326L, 1.088L};
+  const flight<long double> f = t.f();
+  const landing<long double> l = first_landing(f, t.pieces(), tolerance<long double>{});
+  EXPECT_NEAR(static_cast<double>(l.s), static_cast<double>(sampled_first_root(f, f.duration_bound(), 20000)), 1e-9);
+  EXPECT_GT(l.s, 1.42L);
+  EXPECT_EQ(l.evaluations, 2);
+}
+
 TEST(FirstLanding, KappaBelowOneHasOneConcavePiece) {
   const flight_constants<double> k(0.7);
   const flight<double> f(k, 1.0, 0.0, 1.0);
