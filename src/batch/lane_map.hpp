@@ -4,12 +4,12 @@
 // roots/first_landing.hpp, roots/bracketed_newton.hpp), written on lanes in the same order, so
 // that every lane it completes carries the scalar map's bits. The common path is here: an impact
 // from a lift-off or sticking phase with w > 0, too shallow for the chattering tail, whose flight
-// walks concave pieces and convex ones that start upwards or dip below zero, and lands in a
-// Halley search. A lane that meets anything else (a stick or a rest, a state near a detachment
-// or attachment phase, the tail of an accumulation, a jump over far pieces, a gap minimum to
-// search, a value the scalar code treats apart) is marked `fallback`: the caller takes that
-// step with the scalar map. tests/batch/lane_orbits_test.cpp holds the lanes to the scalar map's
-// bits.
+// walks concave pieces and convex ones that start upwards or dip below zero (jumping over those
+// the far bound clears), and lands in a Halley search. A lane that meets anything else (a stick or
+// a rest, a state near a detachment or attachment phase, the tail of an accumulation, a walk of
+// more than 64 pieces, a gap minimum to search, a value the scalar code treats apart) is marked
+// `fallback`: the caller takes that step with the scalar map. tests/batch/lane_orbits_test.cpp
+// holds the lanes to the scalar map's bits.
 #include <cstdint>
 
 #include "chatter/sin_cos_pi.hpp"
@@ -512,7 +512,7 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
     solve_from_start(~fallback & single, b, b / 2);
   }
   lane_mask walking = ~fallback & ~request;
-  constexpr int max_walk = 64;  // longer walks (they jump in the scalar map) go there
+  constexpr int max_walk = 64;  // longer walks go to the scalar map
   for (int piece = 0; any(walking); ++piece) {
     if (piece == max_walk) {
       fallback |= walking;
