@@ -321,9 +321,11 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     // bound's ball operations for nothing.
     if (is_enclosure_v<Real> && pieces_walked == 0) return false;
     find_far_bound();
+    // Past far_hi (no bound, or the jump made) first: the cheapest test, and the usual answer.
+    if (!certainly_greater(far_hi, a)) return false;
     const bool rises_from_a = certainly_greater(velocity_a, Real(0)) || (concave && certainly_greater(gap_a, Real(0)));
     const bool clear_from_a = certainly_greater(a, far_lo) || (certainly_greater(b, far_lo) && rises_from_a);
-    if (!clear_from_a || !certainly_greater(far_hi, a)) return false;
+    if (!clear_from_a) return false;
     if (!jump.known) jump = jump_target(far_hi);
     if (!certainly_greater(jump.end, b)) return false;
     const bool ends_concave = jump.odd != pieces.starts_concave;
