@@ -9,6 +9,9 @@
 // number it counts as zero and the stick rule applies. Without that, double
 // would sit at a subnormal false fixed point for good.
 //
+// The batched map in double: P and P^-1 on every state of the forward orbit, as steps of their
+// own on the SIMD lanes (batch/lane_orbits.hpp), beside the scalar map on the same states.
+//
 // Run: build/bin/bench_impact_map   (Release build; docs/performance.md has the figures)
 #include <cmath>
 #include <limits>
@@ -16,6 +19,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "chatter/batch/lane_orbits.hpp"
 #include "chatter/chatter.hpp"
 #include "dependent_sincos.hpp"
 
@@ -69,12 +73,70 @@ void backward_of_orbit(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * impacts);
 }
 
+// The states of the forward orbit from (0, 1) under zeno_policy::underflow.
+std::vector<impact_state<double>> orbit_states(const zeno_map<double>& plain, std::int64_t impacts) {
+  std::vector<impact_state<double>> orbit;
+  orbit.reserve(static_cast<std::size_t>(impacts));
+  impact_state<double> x{0, 1};
+  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain(x).state);
+  return orbit;
+}
+
+// P applied to every state of that orbit, each step on its own (no step waits on another).
+void forward_of_orbit(benchmark::State& state) {
+  const zeno_map<double> plain{impact_map<double>{parameters<double>(static_cast<double>(state.range(0)) / 1000, r)},
+                               zeno_policy::underflow};
+  const std::vector<impact_state<double>> orbit = orbit_states(plain, state.range(1));
+  for (auto _ : state) {
+    for (const impact_state<double>& y : orbit) benchmark::DoNotOptimize(plain(y));
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(1));
+}
+
+// The same steps, P (range 2 = 0) or P^-1 (1), on the lanes: one orbit of one step from each
+// state. The counter `scalar` is the share of the steps that the lanes hand to the scalar map.
+void lanes_of_orbit(benchmark::State& state) {
+  if (!lane_orbits_available()) {
+    state.SkipWithError("this processor has no x86-64-v4 lanes");
+    return;
+  }
+  const zeno_map<double> plain{impact_map<double>{parameters<double>(static_cast<double>(state.range(0)) / 1000, r)},
+                               zeno_policy::underflow};
+  const std::int64_t impacts = state.range(1);
+  const direction dir = state.range(2) == 0 ? direction::forward : direction::backward;
+  std::vector<lane_orbit> orbits;
+  for (const impact_state<double>& y : orbit_states(plain, impacts)) orbits.push_back({&plain, y, 1, dir});
+  const auto n = static_cast<std::size_t>(impacts);
+  std::vector<step_result<double>> kept(n);
+  std::vector<std::int64_t> kept_count(n);
+  std::vector<orbit_end<double>> ends(n);
+  std::vector<std::int64_t> computed(n);
+  std::vector<std::int64_t> scalar(n);
+  for (auto _ : state) {
+    lane_orbits(impacts, orbits.data(),
+                {0, 1, kept.data(), kept_count.data(), ends.data(), computed.data(), scalar.data()});
+    benchmark::DoNotOptimize(kept.data());
+  }
+  std::int64_t handed_back = 0;
+  for (const std::int64_t s : scalar) handed_back += s;
+  state.counters["scalar"] = static_cast<double>(handed_back) / static_cast<double>(impacts);
+  state.SetItemsProcessed(state.iterations() * impacts);
+}
+
 constexpr std::int64_t million = 1000000;
 
 BENCHMARK(dependent_sincos);
 BENCHMARK(dependent_sin_cos_pi);
 BENCHMARK(forward_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(backward_of_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
+BENCHMARK(forward_of_orbit)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
+BENCHMARK(lanes_of_orbit)
+    ->ArgNames({"kappa", "impacts", "backward"})
+    ->Args({1100, million, 0})
+    ->Args({1800, million, 0})
+    ->Args({1100, million, 1})
+    ->Args({1800, million, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(forward_orbit<long double>)
     ->Args({1100, million})
     ->Args({1800, million})

@@ -1,24 +1,38 @@
 #pragma once
-// A zeno_map whose steps are counted: a zeno_dynamics (iterate.hpp) like the map it wraps, for
-// callers that say how many steps a computation took, or passed over (cycle_watch.hpp).
+// A map whose steps are counted, for callers that say how many steps a computation took, or
+// passed over (cycle_watch.hpp): a discrete_map like the map it wraps, and a zeno_dynamics
+// (iterate.hpp) where that is one.
 #include <cstdint>
 
 #include "chatter/accumulation.hpp"
 
 namespace chatter {
 
-template <real_number Real>
-struct counted_zeno_map {
-  const zeno_map<Real>* map;  // must outlive this
-  std::int64_t* steps;        // incremented by each step
+// A map with the model beside its steps that a zeno_dynamics carries (iterate.hpp).
+template <class Map>
+concept zeno_model = requires(const Map& m) {
+  m.policy();
+  m.params();
+  m.phases();
+};
 
+template <class Map>
+struct counted_map {
+  const Map* map;       // must outlive this
+  std::int64_t* steps;  // incremented by each step
+
+  template <real_number Real>
   step_result<Real> operator()(const impact_state<Real>& x) const {
     ++*steps;
     return (*map)(x);
   }
-  zeno_policy policy() const { return map->policy(); }
-  const parameters<Real>& params() const { return map->params(); }
-  const phase_geometry<Real>& phases() const { return map->phases(); }
+  // The model of a zeno_dynamics, forwarded.
+  decltype(auto) policy() const requires zeno_model<Map> { return map->policy(); }
+  decltype(auto) params() const requires zeno_model<Map> { return map->params(); }
+  decltype(auto) phases() const requires zeno_model<Map> { return map->phases(); }
 };
+
+template <real_number Real>
+using counted_zeno_map = counted_map<zeno_map<Real>>;
 
 }  // namespace chatter

@@ -1,9 +1,10 @@
 #pragma once
-// P under an accumulation policy in double, on lane_count independent states at once: the same
-// arithmetic as zeno_map<double> (accumulation.hpp, impact_map.hpp, model/flight.hpp,
-// roots/first_landing.hpp, roots/bracketed_newton.hpp), written on lanes in the same order, so
-// that every lane it completes carries the scalar map's bits. The common path is here: an impact
-// from a lift-off or sticking phase with w > 0, too shallow for the chattering tail, whose flight
+// P under an accumulation policy, and P^-1, in double, on lane_count independent states at once:
+// the same arithmetic as zeno_map<double> and impact_map<double>::backward (accumulation.hpp,
+// impact_map.hpp, model/departure.hpp, model/flight.hpp, roots/first_landing.hpp,
+// roots/bracketed_newton.hpp), written on lanes in the same order, so that every lane it completes
+// carries the scalar map's bits. The common path is here: an impact from a lift-off or sticking
+// phase with w > 0, forward too shallow for the chattering tail, whose flight
 // walks concave pieces and convex ones that start upwards or dip below zero (jumping over those
 // the far bound clears), and lands in a Halley search. A lane that meets anything else (a stick or
 // a rest, a state near a detachment or attachment phase, the tail of an accumulation, a walk of
@@ -47,6 +48,7 @@ struct model_lanes {
   lane_double tau_d, tau_a, lift_off_length, sticking_length, sin_boundary, cos_detachment;
   lane_double resolvable;
   lane_mask uses_tail;
+  lane_mask backward;
 };
 
 inline model_lanes load(const lane_model& m) {
@@ -68,7 +70,8 @@ inline model_lanes load(const lane_model& m) {
           load(m.sin_boundary),
           load(m.cos_detachment),
           load(m.resolvable),
-          load(m.uses_tail)};
+          load(m.uses_tail),
+          load(m.backward)};
 }
 
 // Per lane: the next state, the flight time and the evaluations, as step_result<double> has
@@ -408,20 +411,23 @@ inline lane_double hermite_guess(const lane_double& a, const lane_double& gap_a,
 
 }  // namespace lanes
 
-// One step of zeno_map<double> on every lane in `live`.
-inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, const lane_double& w,
-                              const lane_mask& live) {
+// One step on every lane in `live`: of zeno_map<double> on the forward lanes, of P^-1
+// (impact_map::backward_step) on the backward ones, whose flight is the forward flight from the
+// reflected phase (departure.hpp).
+inline lane_step zeno_step(const lane_model& model, const lane_double& tau, const lane_double& w,
+                           const lane_mask& live) {
   const model_lanes k = load(model);
+  const lane_mask back = k.backward;
   using lanes::lane_flight;
   lane_step out{tau, w, splat(0.0), splat_int(0), ~live};
   lane_mask& fallback = out.fallback;
-  // check_state, the tail's test (chattering_tail) and resolves.
+  // check_state, the tail's test (chattering_tail, forward) and resolves, on the flight's velocity.
   fallback |= ~is_finite(tau) | ~is_finite(w) | ~(w > 0.0);
   const lane_mask single = ~k.lifts_off;  // kappa <= 1: one concave piece, every phase in S
   const lane_double one_plus_kappa = 1.0 + k.kappa;
   const lane_double q_low = lanes::two_pi_d * k.kappa * w / (one_plus_kappa * one_plus_kappa);
   // Where the cheap bound does not refuse the tail, the scalar test decides (its sine is libm's).
-  const lane_mask tail_candidates = ~fallback & k.uses_tail & (q_low * q_low < 0x1p-52);
+  const lane_mask tail_candidates = ~fallback & ~back & k.uses_tail & (q_low * q_low < 0x1p-52);
   if (any(tail_candidates)) {
     for (int i = 0; i < lane_count; ++i) {
       if (tail_candidates.test(i) && takes_chattering_tail(*k.model.maps[i], impact_state<double>{tau[i], w[i]})) {
@@ -429,10 +435,11 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
       }
     }
   }
-  fallback |= ~((abs(tau) < k.resolvable) & (w + k.kappa_over_pi + k.sqrt_kappa_over_pi < k.resolvable));
+  const lane_double flight_v = select(back, w / k.r, w);
+  fallback |= ~((abs(tau) < k.resolvable) & (flight_v + k.kappa_over_pi + k.sqrt_kappa_over_pi < k.resolvable));
   const lane_mask ok = ~fallback;
   const lane_double safe_tau = select(ok, tau, splat(0.0));
-  const lane_double v = select(ok, w, splat(1.0));
+  const lane_double v = select(ok, flight_v, splat(1.0));
   // classify: D and A go to the scalar map.
   const lane_double base = floor(safe_tau);
   const lane_double phi = safe_tau - base;
@@ -443,11 +450,13 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
   };
   fallback |= k.lifts_off & (near_phase(k.tau_d) | near_phase(k.tau_a));
   const lane_mask sticking = single | ~((phi > k.tau_d) & (phi < k.tau_a));
-  // depart
+  // depart: the end of the phase set the flight starts in, in its direction.
   lane_double sin0;
   lane_double cos0;
   sin_cos_pi(2 * phi, sin0, cos0, fallback);
-  lane_double first_end = select(sticking, k.tau_d, k.tau_a) - phi;
+  cos0 = select(back, -cos0, cos0);
+  const lane_double set_end = select(sticking != back, k.tau_d, k.tau_a);
+  lane_double first_end = select(back, phi - set_end, set_end - phi);
   first_end = select(first_end < 0.0, first_end + 1, first_end);
   first_end = select(single, splat(0.0), first_end);
   const lane_mask starts_concave = sticking;
@@ -601,12 +610,12 @@ inline lane_step zeno_forward(const lane_model& model, const lane_double& tau, c
   // short_landing accepts only a root clear of the piece's end.
   fallback |= short_r & ~((l.bracket_hi < hi_r) | (l.s < hi_r - hi_r / 1024));
   const lane_double velocity = select(l.velocity > 0.0, splat(0.0), l.velocity);
-  out.tau = tau + l.s;
-  out.w = k.r * (0.0 - velocity);
+  out.tau = select(back, tau - l.s, tau + l.s);
+  out.w = select(back, 0.0 - velocity, k.r * (0.0 - velocity));
   out.flight_time = l.s;
   out.evaluations = plus(evaluations, l.full);
   // zeno_map: a state below the underflow level is an accumulation point.
-  fallback |= (out.w > 0.0) & (out.w < 0x1p-1022);
+  fallback |= ~back & (out.w > 0.0) & (out.w < 0x1p-1022);
   return out;
 }
 

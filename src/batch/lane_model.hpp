@@ -33,6 +33,7 @@ struct lane_model {
   lane_values tau_d, tau_a, lift_off_length, sticking_length, sin_boundary, cos_detachment;
   lane_values resolvable;
   lane_flags uses_tail;  // the policy is resolve or stall: deep chattering ends in the tail
+  lane_flags backward;   // the lane steps with P^-1
   const zeno_map<double>* maps[lane_count];
   static constexpr int max_series_terms = 8;
   int series_terms;
@@ -40,10 +41,10 @@ struct lane_model {
   double series_exact_below[max_series_terms];
 };
 
-// Lane i takes the model of z.
-void set_lane(lane_model& model, int i, const zeno_map<double>& z);
-// The scalar map's step, for the lanes' fallback.
-step_result<double> scalar_zeno_step(const zeno_map<double>& z, const impact_state<double>& x);
+// Lane i takes the model of z, stepping in direction d.
+void set_lane(lane_model& model, int i, const zeno_map<double>& z, direction d);
+// The scalar map's step, for the lanes' fallback: z's, or P^-1 of z.map().
+step_result<double> scalar_step(const zeno_map<double>& z, direction d, const impact_state<double>& x);
 // Whether z takes the chattering tail from x (chattering_tail > 0).
 bool takes_chattering_tail(const zeno_map<double>& z, const impact_state<double>& x);
 // pass_repeated_cycles (cycle_watch.hpp) for a lane's orbit.

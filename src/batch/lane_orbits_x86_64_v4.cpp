@@ -22,6 +22,7 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
     std::int64_t last_passable = 0;  // the hidden steps still watched for a cycle: up to this one
     cycle_watch<double> watch{};
     std::int64_t computed = 0;  // steps the map took
+    std::int64_t scalar = 0;    // of which the scalar map took
   };
   lane lanes[lane_count];
   lane_model model{};
@@ -38,6 +39,7 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
   auto end_orbit = [&](int i, const orbit_end<double>& e) {
     out.ends[lanes[i].orbit] = e;
     if (out.computed != nullptr) out.computed[lanes[i].orbit] = lanes[i].computed;
+    if (out.scalar != nullptr) out.scalar[lanes[i].orbit] = lanes[i].scalar;
     lanes[i].orbit = -1;
     live.set(i, false);
   };
@@ -52,7 +54,11 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
         end_orbit(i, {o.start, 0, event::flight});
         continue;
       }
-      set_lane(model, i, *o.map);
+      // A lane that takes the next orbit of the same map keeps its model (sweeps of one step
+      // from many states).
+      if (model.maps[i] != o.map || model.backward.v[i] != (o.dir == direction::backward)) {
+        set_lane(model, i, *o.map, o.dir);
+      }
       tau[i] = o.start.tau - lanes[i].periods;
       w[i] = o.start.w;
       live.set(i, true);
@@ -61,18 +67,19 @@ void run(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs&
   };
   for (int i = 0; i < lane_count; ++i) refill(i);
   while (any(live)) {
-    const lane_step s = zeno_forward(model, tau, w, live);
+    const lane_step s = zeno_step(model, tau, w, live);
     for (int i = 0; i < lane_count; ++i) {
       if (!live.test(i)) continue;
       lane& l = lanes[i];
       const impact_state<double> x{tau[i], w[i]};
+      const bool handed_back = s.fallback.test(i);
       step_result<double> r =
-          s.fallback.test(i)
-              ? scalar_zeno_step(*model.maps[i], x)
-              : step_result<double>{
-                    {s.tau[i], s.w[i]}, event::flight, s.flight_time[i], static_cast<int>(s.evaluations[i])};
+          handed_back ? scalar_step(*model.maps[i], orbits[l.orbit].dir, x)
+                      : step_result<double>{
+                            {s.tau[i], s.w[i]}, event::flight, s.flight_time[i], static_cast<int>(s.evaluations[i])};
       ++l.n;
       ++l.computed;
+      if (handed_back) ++l.scalar;
       if (r.what == event::rest || r.what == event::escape || r.what == event::undecided) {
         end_orbit(i, {{l.periods + x.tau, x.w}, l.n - 1, r.what, r.reason});
         refill(i);

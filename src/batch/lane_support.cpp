@@ -12,7 +12,7 @@ namespace chatter {
 
 namespace detail {
 
-void set_lane(lane_model& model, int i, const zeno_map<double>& z) {
+void set_lane(lane_model& model, int i, const zeno_map<double>& z, direction d) {
   const impact_map<double>& m = z.map();
   const flight_constants<double>& k = m.constants();
   const phase_geometry<double>& g = m.phases();
@@ -33,6 +33,7 @@ void set_lane(lane_model& model, int i, const zeno_map<double>& z) {
   model.cos_detachment.v[i] = g.cos_detachment;
   model.resolvable.v[i] = m.resolvable();
   model.uses_tail.v[i] = z.policy() != zeno_policy::underflow;
+  model.backward.v[i] = d == direction::backward;
   model.maps[i] = &z;
   const sin_series<double>& series = sin_series_coefficients<double>();
   if (series.c.size() > lane_model::max_series_terms) throw error("internal: the lanes' sine series is too short");
@@ -43,7 +44,9 @@ void set_lane(lane_model& model, int i, const zeno_map<double>& z) {
   }
 }
 
-step_result<double> scalar_zeno_step(const zeno_map<double>& z, const impact_state<double>& x) { return z(x); }
+step_result<double> scalar_step(const zeno_map<double>& z, direction d, const impact_state<double>& x) {
+  return d == direction::forward ? z(x) : z.map().backward(x);
+}
 
 bool takes_chattering_tail(const zeno_map<double>& z, const impact_state<double>& x) {
   return chattering_tail(z.params(), x) > 0.0;
@@ -62,13 +65,19 @@ void scalar_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbi
     const lane_orbit& o = orbits[i];
     out.kept_count[i] = 0;
     std::int64_t computed = 0;
-    out.ends[i] = iterate_periodic_after<double>(counted_zeno_map<double>{o.map, &computed}, o.start, out.after,
-                                                 o.steps, [&](std::int64_t n, const step_result<double>& r) {
-                                                   if (n <= out.after + out.slots) {
-                                                     out.kept[i * out.slots + out.kept_count[i]++] = r;
-                                                   }
-                                                 });
+    auto keep = [&](std::int64_t n, const step_result<double>& r) {
+      if (n <= out.after + out.slots) out.kept[i * out.slots + out.kept_count[i]++] = r;
+    };
+    if (o.dir == direction::forward) {
+      out.ends[i] =
+          iterate_periodic_after<double>(counted_zeno_map<double>{o.map, &computed}, o.start, out.after, o.steps, keep);
+    } else {
+      const backward_map<double> back{o.map->map()};
+      out.ends[i] = iterate_periodic_after<double>(counted_map<backward_map<double>>{&back, &computed}, o.start,
+                                                   out.after, o.steps, keep);
+    }
     if (out.computed != nullptr) out.computed[i] = computed;
+    if (out.scalar != nullptr) out.scalar[i] = computed;
   }
 }
 

@@ -1,6 +1,6 @@
 // The lanes (batch/lane_orbits.hpp) against the scalar iteration, bit for bit: every kept step
 // (state, flight time, event, evaluations) and every orbit's end. Reference: iterate_periodic on
-// zeno_map<double>, the iteration the lanes reproduce.
+// zeno_map<double>, or on P^-1 for backward orbits, the iteration the lanes reproduce.
 #include "chatter/batch/lane_orbits.hpp"
 
 #include <algorithm>
@@ -29,15 +29,23 @@ struct run_result {
   std::vector<std::int64_t> kept_count;
   std::vector<orbit_end<double>> ends;
   std::vector<std::int64_t> computed;
+  std::vector<std::int64_t> scalar;
 };
 
 run_result on_lanes(const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
   run_result r{std::vector<step_result<double>>(orbits.size() * static_cast<std::size_t>(slots)),
                std::vector<std::int64_t>(orbits.size()), std::vector<orbit_end<double>>(orbits.size()),
-               std::vector<std::int64_t>(orbits.size(), -1)};
+               std::vector<std::int64_t>(orbits.size(), -1), std::vector<std::int64_t>(orbits.size(), -1)};
   lane_orbits(static_cast<std::int64_t>(orbits.size()), orbits.data(),
-              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data(), r.computed.data()});
+              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data(), r.computed.data(), r.scalar.data()});
   return r;
+}
+
+// The scalar iteration of one orbit, in its direction.
+template <class Observer>
+orbit_end<double> scalar_orbit(const lane_orbit& o, Observer&& observer) {
+  if (o.dir == direction::forward) return iterate_periodic<double>(*o.map, o.start, o.steps, observer);
+  return iterate_periodic<double>(backward_map<double>{o.map->map()}, o.start, o.steps, observer);
 }
 
 // Compares each orbit with iterate_periodic; returns the number of differing orbits.
@@ -46,10 +54,9 @@ int differing_orbits(const std::vector<lane_orbit>& orbits, std::int64_t after, 
   int differing = 0;
   for (std::size_t i = 0; i < orbits.size(); ++i) {
     std::vector<step_result<double>> kept;
-    const orbit_end<double> end = iterate_periodic<double>(*orbits[i].map, orbits[i].start, orbits[i].steps,
-                                                           [&](std::int64_t n, const step_result<double>& r) {
-                                                             if (n > after && n <= after + slots) kept.push_back(r);
-                                                           });
+    const orbit_end<double> end = scalar_orbit(orbits[i], [&](std::int64_t n, const step_result<double>& r) {
+      if (n > after && n <= after + slots) kept.push_back(r);
+    });
     bool same = lanes.kept_count[i] == static_cast<std::int64_t>(kept.size());
     for (std::size_t j = 0; same && j < kept.size(); ++j) {
       const step_result<double>& a = kept[j];
@@ -133,6 +140,41 @@ TEST_F(LaneOrbits, PassOverTheCyclesTheScalarIterationPassesOver) {
   EXPECT_LT(computed, steps / 2);  // most of Fig. 5's orbits settle on an exact cycle
 }
 
+// The share of the computed steps that the lanes handed to the scalar map.
+double handed_back(const run_result& r) {
+  std::int64_t computed = 0;
+  std::int64_t scalar = 0;
+  for (std::size_t i = 0; i < r.computed.size(); ++i) {
+    computed += r.computed[i];
+    scalar += r.scalar[i];
+  }
+  return static_cast<double>(scalar) / static_cast<double>(computed);
+}
+
+// P^-1 on lanes: backward orbits from Fig. 5's starts (their velocities grow by 1 / r a step, so
+// their flights grow long), and one step back from each state of forward orbits, forward and
+// backward orbits of the same maps interleaved, so that lanes change direction. The lanes take
+// nearly all of these steps themselves.
+TEST_F(LaneOrbits, BackwardOrbitsAreTheScalarOnes) {
+  const fig5_orbits o(zeno_policy::underflow, 24, 5, [](std::int64_t) { return std::int64_t{40}; });
+  std::vector<lane_orbit> backward = o.orbits;
+  for (lane_orbit& orbit : backward) orbit.dir = direction::backward;
+  EXPECT_EQ(differing_orbits(backward, 0, 40), 0);
+  EXPECT_LT(handed_back(on_lanes(backward, 0, 40)), 0.02);
+
+  std::vector<lane_orbit> mixed;
+  for (const lane_orbit& orbit : o.orbits) {
+    iterate_periodic<double>(*orbit.map, orbit.start, 30, [&](std::int64_t, const step_result<double>& r) {
+      // Directions in a pattern of 3, so that each lane meets both in turn.
+      for (int j = 0; j < 2; ++j) {
+        mixed.push_back({orbit.map, r.state, 1, mixed.size() % 3 == 0 ? direction::forward : direction::backward});
+      }
+    });
+  }
+  EXPECT_EQ(differing_orbits(mixed, 0, 1), 0);
+  EXPECT_LT(handed_back(on_lanes(mixed, 0, 1)), 0.2);
+}
+
 // Starts the lanes hand to the scalar map (w = 0, D and A phases, a far flight, an escape, a
 // grazing-prone kappa = 1 exactly), whole periods in tau, and orbits of 0 and 1 steps.
 TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
@@ -157,6 +199,15 @@ TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
     for (int i = 0; i < 40; ++i) orbits.push_back({&z, {4 * u(rng) - 2, std::pow(10.0, 6 * u(rng) - 5)}, 500});
   }
   EXPECT_EQ(differing_orbits(orbits, 0, 500), 0);
+  // A step from rest (a stick, or no flight at all) is the scalar map's; the flights that follow
+  // are mostly the lanes'.
+  const run_result lanes = on_lanes(orbits, 0, 500);
+  for (std::size_t i = 0; i < orbits.size(); ++i) {
+    if (orbits[i].steps == 1 && orbits[i].start.w == 0) {
+      EXPECT_EQ(lanes.scalar[i], 1) << "orbit " << i;
+    }
+  }
+  EXPECT_LT(handed_back(lanes), 0.1);
 }
 
 // One step of P on lanes against the 50-digit map (as tests/core/impact_map_precision_test.cpp

@@ -14,6 +14,11 @@
 namespace chatter {
 namespace {
 
+// A counted map is the kind of map it wraps: a zeno_dynamics only where that is one.
+static_assert(zeno_dynamics<counted_zeno_map<double>, double>);
+static_assert(discrete_map<counted_map<backward_map<double>>, double>);
+static_assert(!zeno_dynamics<counted_map<backward_map<double>>, double>);
+
 TEST(Iterate, HandsEveryImpactToTheObserverInOrder) {
   const impact_map<double> map(parameters<double>(1.8, 0.8));
   std::vector<impact_state<double>> seen;

@@ -1,7 +1,8 @@
 #pragma once
-// Many independent orbits of zeno_map<double> at once, on SIMD lanes (AVX-512: eight doubles a
-// register), for sweeps: each orbit is iterate_periodic's, bit for bit (steps the lanes do not
-// take themselves go to the scalar map), whatever the number and grouping of orbits.
+// Many independent orbits of zeno_map<double> (or of P^-1) at once, on SIMD lanes (AVX-512: eight
+// doubles a register), for sweeps: each orbit is iterate_periodic's, bit for bit (steps the lanes
+// do not take themselves go to the scalar map), whatever the number, grouping and directions of
+// the orbits.
 // tests/batch/lane_orbits_test.cpp compares them with the scalar iteration.
 #include <cstdint>
 
@@ -10,11 +11,13 @@
 
 namespace chatter {
 
-// One orbit: its map (which must outlive the run), start and number of steps.
+// One orbit: its map (which must outlive the run), start and number of steps. A backward orbit
+// iterates P^-1 of map->map(), the pure map (no accumulation policy applies backwards).
 struct lane_orbit {
   const zeno_map<double>* map;
   impact_state<double> start;
   std::int64_t steps;
+  direction dir = direction::forward;
 };
 
 // Where the orbits' results go: orbit i keeps its steps n = after + 1 .. after + slots (absolute
@@ -22,7 +25,8 @@ struct lane_orbit {
 // kept_count[i] (fewer if the orbit ended early), and its orbit_end in ends[i]. Steps 1 .. after
 // are hidden, so the cycles among them that an orbit repeats exactly are passed over. If
 // `computed` is given, computed[i] is the number of orbit i's steps that the map took, the others
-// having been passed over: the same as on the scalar iteration.
+// having been passed over: the same as on the scalar iteration. If `scalar` is given, scalar[i]
+// is the number of those computed steps that the scalar map took (all of them without the lanes).
 struct lane_orbit_outputs {
   std::int64_t after;
   std::int64_t slots;
@@ -30,6 +34,7 @@ struct lane_orbit_outputs {
   std::int64_t* kept_count;
   orbit_end<double>* ends;
   std::int64_t* computed = nullptr;
+  std::int64_t* scalar = nullptr;
 };
 
 // Whether this processor runs the lanes (x86-64-v4: AVX-512 F, BW, CD, DQ, VL). Elsewhere
