@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The serial impact map against its targets, in the units they are stated in:
+# The impact map against its targets, in the units they are stated in:
 #  1. instructions per impact of P (callgrind) as the targets define them:
 #     `chatter orbit --kappa K --r 0.8 --tau 0 --w 1 -n 100000 --summary` minus the same with
 #     `-n 1`, at kappa = 1.1 and 1.8;
@@ -8,7 +8,8 @@
 #     does not enter);
 #  3. impacts per second of the same workloads (build/bin/bench_impact_map, bench_ball_map), each
 #     as a multiple of one dependent sincos timed in the same run: libm's in double for the
-#     floating-point types, Arb's at the same precision for the balls.
+#     floating-point types, Arb's at the same precision for the balls; in double also P and P^-1
+#     on each state of the orbit alone, scalar and batched on the SIMD lanes (lanes_of_orbit).
 # Needs a Release build with the benchmarks. Run: scripts/bench-impact-map.sh [BUILD_DIR]
 # (about 10 minutes, most of it callgrind).
 set -euo pipefail
