@@ -56,30 +56,27 @@ void forward_orbit(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * impacts);
 }
 
+// The states of the forward orbit from (0, 1) under zeno_policy::underflow.
+template <real_number Real>
+std::vector<impact_state<Real>> orbit_states(const zeno_map<Real>& plain, std::int64_t impacts) {
+  std::vector<impact_state<Real>> orbit;
+  orbit.reserve(static_cast<std::size_t>(impacts));
+  impact_state<Real> x{Real(0), Real(1)};
+  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain(x).state);
+  return orbit;
+}
+
 // P^-1 applied to every state of that forward orbit (which it maps back onto the orbit).
 template <real_number Real>
 void backward_of_orbit(benchmark::State& state) {
   const Real kappa = Real(static_cast<double>(state.range(0)) / 1000);
   const std::int64_t impacts = state.range(1);
   const impact_map<Real> map{parameters<Real>(kappa, Real(r))};
-  const zeno_map<Real> plain{map, zeno_policy::underflow};
-  std::vector<impact_state<Real>> orbit;
-  orbit.reserve(static_cast<std::size_t>(impacts));
-  impact_state<Real> x{Real(0), Real(1)};
-  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain(x).state);
+  const std::vector<impact_state<Real>> orbit = orbit_states(zeno_map<Real>{map, zeno_policy::underflow}, impacts);
   for (auto _ : state) {
     for (const impact_state<Real>& y : orbit) benchmark::DoNotOptimize(map.backward(y));
   }
   state.SetItemsProcessed(state.iterations() * impacts);
-}
-
-// The states of the forward orbit from (0, 1) under zeno_policy::underflow.
-std::vector<impact_state<double>> orbit_states(const zeno_map<double>& plain, std::int64_t impacts) {
-  std::vector<impact_state<double>> orbit;
-  orbit.reserve(static_cast<std::size_t>(impacts));
-  impact_state<double> x{0, 1};
-  for (std::int64_t n = 0; n < impacts; ++n) orbit.push_back(x = plain(x).state);
-  return orbit;
 }
 
 // P applied to every state of that orbit, each step on its own (no step waits on another).

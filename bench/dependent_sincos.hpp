@@ -8,8 +8,8 @@
 #include <benchmark/benchmark.h>
 
 // The chain runs in a function of its own that starts a page: the same loop inlined into the
-// benchmark read 14 ns in one binary and 27 ns in another, with the same instructions at other
-// addresses.
+// benchmark read 15 ns in one binary and 27 to 31 ns in others, with the same instructions at
+// other addresses.
 [[gnu::noinline, gnu::aligned(4096)]] inline double sincos_chain(double x, std::int64_t n) {
   for (; n > 0; --n) {
     const double s = std::sin(x);

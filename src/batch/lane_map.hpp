@@ -435,7 +435,7 @@ inline lane_step zeno_step(const lane_model& model, const lane_double& tau, cons
       }
     }
   }
-  const lane_double flight_v = select(back, w / k.r, w);
+  const lane_double flight_v = any(back) ? select(back, w / k.r, w) : w;  // no division in forward runs
   fallback |= ~((abs(tau) < k.resolvable) & (flight_v + k.kappa_over_pi + k.sqrt_kappa_over_pi < k.resolvable));
   const lane_mask ok = ~fallback;
   const lane_double safe_tau = select(ok, tau, splat(0.0));

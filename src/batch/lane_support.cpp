@@ -44,8 +44,21 @@ void set_lane(lane_model& model, int i, const zeno_map<double>& z, direction d) 
   }
 }
 
+namespace {
+
+// The map a lane_orbit iterates: z forward, P^-1 of z.map() backward.
+struct orbit_map {
+  const zeno_map<double>* z;
+  direction d;
+  step_result<double> operator()(const impact_state<double>& x) const {
+    return d == direction::forward ? (*z)(x) : z->map().backward(x);
+  }
+};
+
+}  // namespace
+
 step_result<double> scalar_step(const zeno_map<double>& z, direction d, const impact_state<double>& x) {
-  return d == direction::forward ? z(x) : z.map().backward(x);
+  return orbit_map{&z, d}(x);
 }
 
 bool takes_chattering_tail(const zeno_map<double>& z, const impact_state<double>& x) {
@@ -65,17 +78,13 @@ void scalar_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbi
     const lane_orbit& o = orbits[i];
     out.kept_count[i] = 0;
     std::int64_t computed = 0;
-    auto keep = [&](std::int64_t n, const step_result<double>& r) {
-      if (n <= out.after + out.slots) out.kept[i * out.slots + out.kept_count[i]++] = r;
-    };
-    if (o.dir == direction::forward) {
-      out.ends[i] =
-          iterate_periodic_after<double>(counted_zeno_map<double>{o.map, &computed}, o.start, out.after, o.steps, keep);
-    } else {
-      const backward_map<double> back{o.map->map()};
-      out.ends[i] = iterate_periodic_after<double>(counted_map<backward_map<double>>{&back, &computed}, o.start,
-                                                   out.after, o.steps, keep);
-    }
+    const orbit_map map{o.map, o.dir};
+    out.ends[i] = iterate_periodic_after<double>(counted_map<orbit_map>{&map, &computed}, o.start, out.after, o.steps,
+                                                 [&](std::int64_t n, const step_result<double>& r) {
+                                                   if (n <= out.after + out.slots) {
+                                                     out.kept[i * out.slots + out.kept_count[i]++] = r;
+                                                   }
+                                                 });
     if (out.computed != nullptr) out.computed[i] = computed;
     if (out.scalar != nullptr) out.scalar[i] = computed;
   }
