@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 
 #include "chatter/error.hpp"
 #include "chatter/model/departure.hpp"
@@ -163,21 +164,42 @@ void check_state(const impact_state<Real>& x) {
   if (!is_finite(x.w) || x.w < Real(0)) throw error("w must be finite and >= 0");
 }
 
+template <real_number Real>
+landing<Real> fly(const phase_geometry<Real>& g, const flight_constants<Real>& k, const tolerance<Real>& tol,
+                  const Real& phi, phase_set set, const Real& v, direction d) {
+  const departure<Real> start = depart(g, phi, set, d);
+  const flight<Real> f(k, v, start.sin_phase, start.cos_phase);
+  return first_landing(f, start.pieces, tol);
+}
+
+// The same with the landing search, the root solver and the flight's evaluations inlined into
+// one function (flatten), for the hardware types, whose arithmetic is cheap beside the calls: out
+// of line, every sample and bracket goes through memory (in double 160 instructions an impact,
+// 11 % of them). The rarely taken paths stay out of line (noinline); the other types would only
+// pay compile time for it.
+template <real_number Real>
+[[gnu::flatten]] landing<Real> fly_inlined(const phase_geometry<Real>& g, const flight_constants<Real>& k,
+                                           const tolerance<Real>& tol, const Real& phi, phase_set set, const Real& v,
+                                           direction d) {
+  return fly(g, k, tol, phi, set, v, d);
+}
+
 }  // namespace detail
 
 template <real_number Real>
 landing<Real> impact_map<Real>::fly(const Real& phi, phase_set set, const Real& v, direction d) const {
-  const departure<Real> start = depart(phases_, phi, set, d);
-  const flight<Real> f(constants_, v, start.sin_phase, start.cos_phase);
-  return first_landing(f, start.pieces, tol_);
+  if constexpr (std::is_floating_point_v<Real>) {
+    return detail::fly_inlined(phases_, constants_, tol_, phi, set, v, d);
+  } else {
+    return detail::fly(phases_, constants_, tol_, phi, set, v, d);
+  }
 }
 
 template <real_number Real>
 step_result<Real> impact_map<Real>::forward_step(const impact_state<Real>& x) const {
-  using std::floor;
   detail::check_state(x);
   if (!resolves(x.tau, x.w)) return {x, event::escape, Real(0), 0};
-  const Real base = floor(x.tau);
+  const Real base = floor_of(x.tau);
   const Real phi = x.tau - base;
   phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
   Real start = x.tau;
@@ -197,9 +219,8 @@ step_result<Real> impact_map<Real>::forward_step(const impact_state<Real>& x) co
 
 template <real_number Real>
 step_result<Real> impact_map<Real>::backward_step(const impact_state<Real>& x) const {
-  using std::floor;
   detail::check_state(x);
-  const Real phi = x.tau - floor(x.tau);
+  const Real phi = x.tau - floor_of(x.tau);
   const phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
   if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::detachment)) {
     return {x, event::rest, Real(0), 0};  // resting: the past is not unique

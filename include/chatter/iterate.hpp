@@ -86,13 +86,12 @@ struct no_cycle_watch {};
 template <bool Reduce, real_number Real, class Map, class Observer>
 orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::int64_t steps, Observer&& observer,
                           std::int64_t quiet = 0) {
-  using std::floor;
   constexpr bool sees_reduced_steps = std::is_invocable_v<Observer&, const reduced_step<Real>&>;
   static_assert(Reduce || !sees_reduced_steps, "reduced steps exist only on the reduced phase");
   Real periods(0);
   impact_state<Real> x = start;
   if constexpr (Reduce) {
-    periods = floor(start.tau);
+    periods = floor_of(start.tau);
     x.tau -= periods;
   }
   auto absolute = [&](const impact_state<Real>& y) {
@@ -128,7 +127,7 @@ orbit_end<Real> run_orbit(const Map& map, const impact_state<Real>& start, std::
     auto advance = [&] {
       x = r.state;
       if constexpr (Reduce) {
-        const Real whole = floor(x.tau);
+        const Real whole = floor_of(x.tau);
         periods += whole;
         x.tau -= whole;
         r.state = absolute(x);

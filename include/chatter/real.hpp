@@ -124,6 +124,23 @@ bool is_finite(const Real& x) {
   return isfinite(x);
 }
 
+// floor(x): the whole periods of a phase. Double has a function of its own: the x86-64 baseline
+// has no rounding instruction (SSE4.1's roundsd), and there std::floor inlines to about 18.
+template <real_number Real>
+Real floor_of(const Real& x) {
+  using std::floor;
+  return floor(x);
+}
+
+// |x| rounded to a whole number by adding and subtracting 2^52 (exact below it under the default
+// rounding to nearest, as in sin_cos_pi), its sign put back (-0 stays -0), and one less where
+// that rounded up.
+inline double floor_of(const double& x) {
+  if (!(std::abs(x) < 0x1p52)) return x;  // whole already, or not finite
+  const double nearest = std::copysign((std::abs(x) + 0x1p52) - 0x1p52, x);
+  return nearest > x ? nearest - 1 : nearest;
+}
+
 // The three answers of a decision. Every comparison the algorithms make is one: for the
 // floating-point types the plain comparison, always decided; a ball (ball.hpp) answers
 // undecided where its enclosures overlap.

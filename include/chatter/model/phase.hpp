@@ -23,8 +23,7 @@ Real phase_function(const Real& kappa, const Real& tau) {
 // tau - floor(tau), in [0, 1). Exact in binary floating point.
 template <real_number Real>
 Real reduce_phase(const Real& tau) {
-  using std::floor;
-  return tau - floor(tau);
+  return tau - floor_of(tau);
 }
 
 // The phases in [0, 1) where the phase function changes sign, and what follows

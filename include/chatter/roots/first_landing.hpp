@@ -106,10 +106,10 @@ struct landing_evaluations {
 template <real_number Real>
 landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_start, Real guess,
                             const tolerance<Real>& tol, int evaluations) {
-  auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
-    return landing_sample(f, p, x, from_start, slope_only);
-  };
   if constexpr (is_enclosure_v<Real>) {
+    auto sample = [&](const flight_point<Real>& p, const Real& x, bool slope_only = false) {
+      return landing_sample(f, p, x, from_start, slope_only);
+    };
     auto evaluate = [&](const Real& x) { return sample(f.at(x), x); };
     const Real piece_start = from_start ? Real(0) : lo;
     // The proof from an estimate m, and xi' at the root by the mean value form h(m) + h'(X) (root - m)
@@ -174,11 +174,12 @@ landing<Real> solve_landing(const flight<Real>& f, Real lo, Real hi, bool from_s
     }
     const root_bracket<Real> r = bracketed_newton(evaluate, lo, hi, guess, tolerance<Real>(target));
     return prove_from(point_estimate(r.root), r.evaluations);
+  } else {
+    landing_evaluations<Real> search{f, from_start};
+    const root_bracket<Real> r = bracketed_newton(search, lo, hi, guess, tol);
+    if (!r.converged()) throw error("internal: the landing search spent its evaluations without converging");
+    return search.at_root(r, evaluations);
   }
-  landing_evaluations<Real> search{f, from_start};
-  const root_bracket<Real> r = bracketed_newton(search, lo, hi, guess, tol);
-  if (!r.converged()) throw error("internal: the landing search spent its evaluations without converging");
-  return search.at_root(r, evaluations);
 }
 
 // Floating point: the root of a short flight on its concave first piece (0, hi] without first
@@ -231,6 +232,79 @@ Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, con
   }
   if (!comparable_estimate(t) || !(t > Real(0) && t < Real(1))) t = tangent;
   return point(a) + t * h;
+}
+
+// The first root, if any, on a convex piece (a, b] that starts downwards and ends upwards above
+// zero, where the tangents at its ends do not clear zero: the minimum is searched for until it is
+// seen below zero (the root is then left of it), cleared by a tangent, or touching zero (a
+// grazing landing). Nothing where the piece holds no root. A function of its own, out of line:
+// inlined, its closures would be built on every flight's way through the walk.
+template <real_number Real>
+[[gnu::noinline]] std::optional<landing<Real>> landing_near_minimum(const flight<Real>& f, const Real& a,
+                                                                    const Real& velocity_a, const Real& b,
+                                                                    const flight_point<Real>& fb,
+                                                                    const Real& resolution, const tolerance<Real>& tol,
+                                                                    int& evaluations) {
+  Real min_lo = a;
+  Real min_hi = b;
+  bool crosses = false;
+  flight_point<Real> at_min{};
+  // The tangent at x bounds xi from below on the whole piece (convexity); on floating
+  // point it is taken at the far end of the minimum's bracket, on balls (whose bracket
+  // is heuristic) at both ends of the piece.
+  auto clears = [&](const Real& x) {
+    if constexpr (is_enclosure_v<Real>) {
+      return certainly_greater(Real(at_min.gap + at_min.velocity * (a - x)), Real(0)) &&
+             certainly_greater(Real(at_min.gap + at_min.velocity * (b - x)), Real(0));
+    } else {
+      const Real end = at_min.velocity < Real(0) ? min_hi : min_lo;
+      return at_min.gap + at_min.velocity * (end - x) > resolution;
+    }
+  };
+  auto evaluate = [&](const Real& x) {
+    at_min = f.at(x, 2);
+    if (point_estimate(at_min.velocity) < Real(0)) {
+      min_lo = x;
+    } else {
+      min_hi = x;
+    }
+    crosses = certainly_less(at_min.gap, Real(-resolution));
+    const bool clear = clears(x);
+    // Orientation for the solver: -xi' is positive left of the minimum.
+    return newton_sample<Real>{-at_min.velocity, -at_min.acceleration, Real(0), Real(0), crosses || clear};
+  };
+  const Real guess = point_estimate(Real(a - velocity_a * (b - a) / (fb.velocity - velocity_a)));
+  const root_bracket<Real> minimum = [&] {
+    if constexpr (is_enclosure_v<Real>) {
+      // Its decisions hold at any precision: try 20 digits first, the working ones
+      // only if those do not decide (a flight that nearly grazes).
+      const precision_scope<Real> low(20);
+      const root_bracket<Real> cheap = bracketed_newton(evaluate, a, b, guess, tolerance<Real>(48));
+      if (cheap.stopped) return cheap;
+      evaluations += cheap.evaluations;
+    }
+    return bracketed_newton(evaluate, a, b, guess, is_enclosure_v<Real> ? tolerance<Real>() : tol);
+  }();
+  evaluations += minimum.evaluations;
+  // (On enclosures a minimum not separated from zero is undecided below, converged or not.)
+  if (!is_enclosure_v<Real> && !minimum.stopped && !minimum.converged()) {
+    throw error("internal: the search for the gap's minimum spent its evaluations without converging");
+  }
+  if (crosses) {
+    // Near the minimum xi is a parabola: start Newton at its left root, not at
+    // a, from where Newton creeps linearly towards a near-double root.
+    using std::sqrt;
+    const Real guess_root = point_estimate(Real(at_min.s - sqrt(-2 * at_min.gap / at_min.acceleration)));
+    return solve_landing(f, a, at_min.s, false, guess_root, tol, evaluations);
+  }
+  if constexpr (is_enclosure_v<Real>) {
+    if (!minimum.stopped) throw undecided("a grazing flight: the gap's minimum is not separated from zero");
+  }
+  if (!minimum.stopped && !(at_min.gap > resolution)) {
+    // The minimum touches zero within what this precision resolves.
+    return landing<Real>{minimum.root, Real(0), true, evaluations};
+  }
+  return std::nullopt;
 }
 
 }  // namespace detail
@@ -295,10 +369,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
     Real end;
   };
   auto jump_target = [&](const Real& limit) {
-    using std::floor;
     const Real room = point_estimate(Real(limit - pieces.first_end));
-    Real m_even = floor(room);
-    Real m_odd = floor(room - second_length);
+    Real m_even = floor_of(room);
+    Real m_odd = floor_of(Real(room - second_length));
     if (!(piece_end(m_even, false) < limit)) m_even -= 1;
     if (!(piece_end(m_odd, true) < limit)) m_odd -= 1;
     const bool jump_odd = piece_end(m_odd, true) > piece_end(m_even, false);
@@ -357,8 +430,9 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
       from_impact && concave && v0 < f.constants().short_flight_velocity * (1 + kappa * f.sin_start())
           ? f.short_flight_estimate()
           : Real(0);
-  // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0.
-  auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) {
+  // The root in (0, b] of a concave first piece, solved as xi(s)/s = 0. Inlined: called out of
+  // line, its closure would be built on every flight (16 instructions an impact).
+  auto solve_from_start = [&](const Real& b_, const Real& fallback_guess) __attribute__((always_inline)) {
     Real guess = short_estimate;
     if (!(guess > Real(0) && guess < b_)) {
       const Real c0 = point_estimate(Real(Real(1) + kappa * f.sin_start()));
@@ -414,64 +488,8 @@ landing<Real> first_landing(const flight<Real>& f, const convexity_schedule<Real
           const Real resolution = tolerance<Real>::gap_resolution([&] { return f.gap_scale(b); });
           const Real tangent_floor = gap_a + velocity_a * (x_t - a);
           if (!certainly_greater(tangent_floor, resolution)) {
-            Real min_lo = a;
-            Real min_hi = b;
-            bool crosses = false;
-            flight_point<Real> at_min{};
-            // The tangent at x bounds xi from below on the whole piece (convexity); on floating
-            // point it is taken at the far end of the minimum's bracket, on balls (whose bracket
-            // is heuristic) at both ends of the piece.
-            auto clears = [&](const Real& x) {
-              if constexpr (is_enclosure_v<Real>) {
-                return certainly_greater(Real(at_min.gap + at_min.velocity * (a - x)), Real(0)) &&
-                       certainly_greater(Real(at_min.gap + at_min.velocity * (b - x)), Real(0));
-              } else {
-                const Real end = at_min.velocity < Real(0) ? min_hi : min_lo;
-                return at_min.gap + at_min.velocity * (end - x) > resolution;
-              }
-            };
-            auto evaluate = [&](const Real& x) {
-              at_min = f.at(x, 2);
-              if (point_estimate(at_min.velocity) < Real(0)) {
-                min_lo = x;
-              } else {
-                min_hi = x;
-              }
-              crosses = certainly_less(at_min.gap, Real(-resolution));
-              const bool clear = clears(x);
-              // Orientation for the solver: -xi' is positive left of the minimum.
-              return newton_sample<Real>{-at_min.velocity, -at_min.acceleration, Real(0), Real(0), crosses || clear};
-            };
-            const Real guess = point_estimate(Real(a - velocity_a * (b - a) / (fb.velocity - velocity_a)));
-            const root_bracket<Real> minimum = [&] {
-              if constexpr (is_enclosure_v<Real>) {
-                // Its decisions hold at any precision: try 20 digits first, the working ones
-                // only if those do not decide (a flight that nearly grazes).
-                const precision_scope<Real> low(20);
-                const root_bracket<Real> cheap = bracketed_newton(evaluate, a, b, guess, tolerance<Real>(48));
-                if (cheap.stopped) return cheap;
-                evaluations += cheap.evaluations;
-              }
-              return bracketed_newton(evaluate, a, b, guess, is_enclosure_v<Real> ? tolerance<Real>() : tol);
-            }();
-            evaluations += minimum.evaluations;
-            // (On enclosures a minimum not separated from zero is undecided below, converged or not.)
-            if (!is_enclosure_v<Real> && !minimum.stopped && !minimum.converged()) {
-              throw error("internal: the search for the gap's minimum spent its evaluations without converging");
-            }
-            if (crosses) {
-              // Near the minimum xi is a parabola: start Newton at its left root, not at
-              // a, from where Newton creeps linearly towards a near-double root.
-              using std::sqrt;
-              const Real guess_root = point_estimate(Real(at_min.s - sqrt(-2 * at_min.gap / at_min.acceleration)));
-              return detail::solve_landing(f, a, at_min.s, false, guess_root, tol, evaluations);
-            }
-            if constexpr (is_enclosure_v<Real>) {
-              if (!minimum.stopped) throw undecided("a grazing flight: the gap's minimum is not separated from zero");
-            }
-            if (!minimum.stopped && !(at_min.gap > resolution)) {
-              // The minimum touches zero within what this precision resolves.
-              return {minimum.root, Real(0), true, evaluations};
+            if (auto l = detail::landing_near_minimum(f, a, velocity_a, b, fb, resolution, tol, evaluations)) {
+              return *l;
             }
           }
         }
