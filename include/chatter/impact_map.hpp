@@ -220,7 +220,7 @@ step_result<Real> impact_map<Real>::forward_step(const impact_state<Real>& x) co
 template <real_number Real>
 step_result<Real> impact_map<Real>::backward_step(const impact_state<Real>& x) const {
   detail::check_state(x);
-  const Real phi = x.tau - floor_of(x.tau);
+  const Real phi = reduce_phase(x.tau);
   const phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
   if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::detachment)) {
     return {x, event::rest, Real(0), 0};  // resting: the past is not unique

@@ -17,6 +17,7 @@
 #include "chatter/batch/lane_orbits.hpp"
 #include "chatter/iterate.hpp"
 #include "chatter/model/parameters.hpp"
+#include "chatter/model/phase.hpp"
 #include "chatter/sweep/grid.hpp"
 #include "chatter/sweep/parallel.hpp"
 #include "chatter/sweep/shared_sweep.hpp"
@@ -72,15 +73,14 @@ impact_state<Real> brute_force_initial_condition(const brute_force_settings<Real
 template <real_number Real>
 void brute_force_trajectory(const brute_force_settings<Real>& s, std::int64_t k, std::int64_t ic,
                             diagram_point<Real>* out) {
-  using std::floor;
   const zeno_map<Real> z{impact_map<Real>{parameters<Real>(s.kappa[k], s.r)}, s.zeno};
   std::int64_t written = 0;
-  const orbit_end<Real> end = iterate_periodic_after<Real>(
-      z, brute_force_initial_condition(s, ic), s.transient, s.transient + s.record,
-      [&](std::int64_t, const step_result<Real>& r) {
-        out[written++] = {r.flight_time, Real(r.state.tau - floor(r.state.tau)), r.state.w, r.what};
-      });
-  const Real phase = end.state.tau - floor(end.state.tau);
+  const orbit_end<Real> end =
+      iterate_periodic_after<Real>(z, brute_force_initial_condition(s, ic), s.transient, s.transient + s.record,
+                                   [&](std::int64_t, const step_result<Real>& r) {
+                                     out[written++] = {r.flight_time, reduce_phase(r.state.tau), r.state.w, r.what};
+                                   });
+  const Real phase = reduce_phase(end.state.tau);
   for (; written < s.record; ++written) out[written] = {Real(0), phase, end.state.w, end.last};
 }
 
@@ -88,7 +88,6 @@ void brute_force_trajectory(const brute_force_settings<Real>& s, std::int64_t k,
 // brute_force_trajectory's.
 inline void brute_force_lanes(const brute_force_settings<double>& s, std::int64_t k_begin, std::int64_t k_end,
                               diagram_point<double>* points) {
-  using std::floor;
   const std::int64_t ics = s.initial_conditions;
   std::vector<zeno_map<double>> maps;
   maps.reserve(static_cast<std::size_t>(k_end - k_begin));
@@ -111,10 +110,10 @@ inline void brute_force_lanes(const brute_force_settings<double>& s, std::int64_
     const std::int64_t written = kept_count[static_cast<std::size_t>(t)];
     for (std::int64_t j = 0; j < written; ++j) {
       const step_result<double>& r = kept[static_cast<std::size_t>(t * s.record + j)];
-      out[j] = {r.flight_time, r.state.tau - floor(r.state.tau), r.state.w, r.what};
+      out[j] = {r.flight_time, reduce_phase(r.state.tau), r.state.w, r.what};
     }
     const orbit_end<double>& end = ends[static_cast<std::size_t>(t)];
-    const double phase = end.state.tau - floor(end.state.tau);
+    const double phase = reduce_phase(end.state.tau);
     for (std::int64_t j = written; j < s.record; ++j) out[j] = {0.0, phase, end.state.w, end.last};
   }
 }

@@ -12,6 +12,7 @@
 #include "chatter/analysis/chattering_region.hpp"
 #include "chatter/analysis/invariant_manifold.hpp"
 #include "chatter/error.hpp"
+#include "chatter/model/phase.hpp"
 #include "chatter/roots/bisection.hpp"
 
 namespace chatter {
@@ -25,7 +26,6 @@ struct chattering_region_border {
 
   // Whether x (any period) lies in the region; the zero-velocity segment [tau_C, tau_D] counts.
   bool contains(const impact_state<Real>& x) const {
-    using std::floor;
     const double tau_c_d = static_cast<double>(tau_c);
     const double t0 = static_cast<double>(x.tau);
     const double t = t0 - std::floor(t0 - tau_c_d);  // in [tau_C, tau_C + 1)
@@ -105,8 +105,7 @@ std::optional<chattering_region_border<Real>> find_chattering_region(const impac
   if (c.branches.empty()) return std::nullopt;
   const auto& branch = c.branches.front();
   const impact_state<Real> end = branch.back().x;
-  using std::floor;
-  const Real phase = end.tau - floor(end.tau);
+  const Real phase = reduce_phase(end.tau);
   // Where the arc meets the zero line the tracker has refined to the resolution of sigma, so
   // w there is a few digits from zero (it falls like a square root of the distance in sigma).
   const bool on_zero_line = end.w < Real(1e-4) && phase > map.phases().tau_d && phase < map.phases().tau_a;

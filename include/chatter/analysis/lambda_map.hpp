@@ -60,8 +60,7 @@ impact_state<Real> parabola_point(const impact_map<Real>& map, const Real& lambd
 // lambda of the parabola through x (tau < tau_D in the same period).
 template <real_number Real>
 Real parabola_lambda(const impact_map<Real>& map, const impact_state<Real>& x) {
-  using std::floor;
-  const Real d = map.phases().tau_d - (x.tau - floor(x.tau));
+  const Real d = map.phases().tau_d - reduce_phase(x.tau);
   return x.w / (parabola_coefficient(map) * d * d);
 }
 
