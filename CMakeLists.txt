@@ -80,15 +80,21 @@ add_library(chatter
   src/sweep/thread_caches.cpp
   src/batch/lane_support.cpp)
 add_library(chatter::chatter ALIAS chatter)
-# The SIMD lanes of sweeps in double: one unit built for x86-64-v4 (AVX-512), chosen at run time
-# where the processor has it. No contraction into fused multiply-adds: each lane must round as
-# the scalar map, built for the baseline, does.
+# The SIMD lanes of sweeps in double: one unit built for x86-64-v4 (AVX-512) and one for x86-64-v3
+# (AVX2), the widest the processor runs chosen at run time. No contraction into fused
+# multiply-adds: each lane must round as the scalar map, built for the baseline, does. GCC inlines
+# the lanes' functions whole only with larger limits (on AVX2 every operation is two registers):
+# 10 to 30 % faster there, measured with bench_impact_map's lanes_of_orbit.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
-  target_sources(chatter PRIVATE src/batch/lane_orbits_x86_64_v4.cpp)
-  set_source_files_properties(src/batch/lane_orbits_x86_64_v4.cpp PROPERTIES
-    COMPILE_OPTIONS "-march=x86-64-v4;-ffp-contract=off;-Wno-psabi")
+  set(chatter_lane_inlining
+    "$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-single=2000;--param=inline-unit-growth=400;--param=large-function-growth=1000>")
+  foreach(level 3 4)
+    target_sources(chatter PRIVATE src/batch/lane_orbits_x86_64_v${level}.cpp)
+    set_source_files_properties(src/batch/lane_orbits_x86_64_v${level}.cpp PROPERTIES
+      COMPILE_OPTIONS "-march=x86-64-v${level};-ffp-contract=off;-Wno-psabi;${chatter_lane_inlining}")
+  endforeach()
   set_source_files_properties(src/batch/lane_support.cpp PROPERTIES
-    COMPILE_DEFINITIONS CHATTER_HAVE_LANES_X86_64_V4)
+    COMPILE_DEFINITIONS CHATTER_HAVE_LANES_X86_64)
 endif()
 target_include_directories(chatter PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

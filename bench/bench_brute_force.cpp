@@ -58,7 +58,7 @@ void fig5_slice(benchmark::State& state) {
   brute_force_settings<double> s = slice_settings();
   s.lanes = state.range(0) != 0;
   if (s.lanes && !lane_orbits_available()) {
-    state.SkipWithError("this processor has no x86-64-v4 lanes");
+    state.SkipWithError("this processor runs no lanes");
     return;
   }
   std::int64_t impacts = 0;
@@ -73,11 +73,13 @@ void fig5_slice(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * s.kappa.n * s.initial_conditions * (s.transient + s.record));
 }
 
+// range 0: the scalar iteration (0), or the lanes of x86-64-v3 (3) or v4 (4).
 void fig5_slice_every_step(benchmark::State& state) {
   const brute_force_settings<double> s = slice_settings();
   const bool lanes = state.range(0) != 0;
-  if (lanes && !lane_orbits_available()) {
-    state.SkipWithError("this processor has no x86-64-v4 lanes");
+  const lane_isa isa = state.range(0) == 3 ? lane_isa::x86_64_v3 : lane_isa::x86_64_v4;
+  if (lanes && !runs_lanes(isa)) {
+    state.SkipWithError("this processor does not run these lanes");
     return;
   }
   const std::vector<zeno_map<double>> maps = slice_maps(s);
@@ -96,7 +98,7 @@ void fig5_slice_every_step(benchmark::State& state) {
     steps = 0;
     if (lanes) {
       // Nothing hidden (the first step kept): every step is taken.
-      lane_orbits(count, orbits.data(), {0, 1, kept.data(), kept_count.data(), ends.data()});
+      lane_orbits(count, orbits.data(), {0, 1, kept.data(), kept_count.data(), ends.data()}, isa);
       for (const orbit_end<double>& e : ends) steps += e.steps;
     } else {
       for (std::size_t i = 0; i < orbits.size(); ++i) {
@@ -113,7 +115,7 @@ void fig5_slice_every_step(benchmark::State& state) {
 
 BENCHMARK(dependent_sincos);
 BENCHMARK(fig5_slice)->ArgName("lanes")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(fig5_slice_every_step)->ArgName("lanes")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(fig5_slice_every_step)->ArgName("lanes")->Arg(0)->Arg(4)->Arg(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

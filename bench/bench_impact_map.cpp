@@ -90,11 +90,13 @@ void forward_of_orbit(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(1));
 }
 
-// The same steps, P (range 2 = 0) or P^-1 (1), on the lanes: one orbit of one step from each
-// state. The counter `scalar` is the share of the steps that the lanes hand to the scalar map.
+// The same steps, P (range 2 = 0) or P^-1 (1), on the lanes of x86-64-v3 (range 3 = 3) or v4 (4):
+// one orbit of one step from each state. The counter `scalar` is the share of the steps that the
+// lanes hand to the scalar map.
 void lanes_of_orbit(benchmark::State& state) {
-  if (!lane_orbits_available()) {
-    state.SkipWithError("this processor has no x86-64-v4 lanes");
+  const lane_isa isa = state.range(3) == 3 ? lane_isa::x86_64_v3 : lane_isa::x86_64_v4;
+  if (!runs_lanes(isa)) {
+    state.SkipWithError("this processor does not run these lanes");
     return;
   }
   const zeno_map<double> plain{impact_map<double>{parameters<double>(static_cast<double>(state.range(0)) / 1000, r)},
@@ -111,7 +113,7 @@ void lanes_of_orbit(benchmark::State& state) {
   std::vector<std::int64_t> scalar(n);
   for (auto _ : state) {
     lane_orbits(impacts, orbits.data(),
-                {0, 1, kept.data(), kept_count.data(), ends.data(), computed.data(), scalar.data()});
+                {0, 1, kept.data(), kept_count.data(), ends.data(), computed.data(), scalar.data()}, isa);
     benchmark::DoNotOptimize(kept.data());
   }
   std::int64_t handed_back = 0;
@@ -128,11 +130,8 @@ BENCHMARK(forward_orbit<double>)->Args({1100, million})->Args({1800, million})->
 BENCHMARK(backward_of_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(forward_of_orbit)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(lanes_of_orbit)
-    ->ArgNames({"kappa", "impacts", "backward"})
-    ->Args({1100, million, 0})
-    ->Args({1800, million, 0})
-    ->Args({1100, million, 1})
-    ->Args({1800, million, 1})
+    ->ArgNames({"kappa", "impacts", "backward", "level"})
+    ->ArgsProduct({{1100, 1800}, {million}, {0, 1}, {4, 3}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(forward_orbit<long double>)
     ->Args({1100, million})

@@ -1,7 +1,7 @@
 // Instruction counts of the impact map on the benchmarks' workloads, for callgrind
 // (scripts/bench-impact-map.sh), which counts only inside measured_steps
 // (--toggle-collect='*measured_steps_entry*'), so that neither the set-up nor a benchmark library's
-// loop enters:
+// loop enters, or for step_count, which counts the same by single-stepping (AVX-512 included):
 //
 //   impact_counts TYPE forward|backward KAPPA N
 //
@@ -11,7 +11,11 @@
 // solver, as a type's own chaotic orbit would (a change of the last bits moves it into other
 // chattering episodes). The balls: the first N impacts of the detachment trajectory at
 // kappa = 1.8, as bench_ball_map, P or then P^-1 on each state reached. TYPE: double,
-// long-double, quad, mpfr50, ball100, ball1000. Instructions per impact: the count / N.
+// long-double, quad, mpfr50, ball100, ball1000, or lanes-v3 and lanes-v4: the double states as
+// orbits of one step on the SIMD lanes of x86-64-v3 or v4 (batch/lane_orbits.hpp; valgrind runs
+// only the first). Instructions per impact: the count / N.
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -20,6 +24,7 @@
 #include <vector>
 
 #include "chatter/analysis/chattering_entry.hpp"
+#include "chatter/batch/lane_orbits.hpp"
 #include "chatter/chatter.hpp"
 
 namespace {
@@ -64,9 +69,14 @@ int call_work(void* work) {
 int measured_steps_entry(int (*call)(void*), void* work) {
   return call(work);
 }
+// Under step_count (CHATTER_STEP_MARKS set), SIGTRAPs before and after mark the work to count.
 template <class Work>
 int measured_steps(Work&& work) {
-  return measured_steps_entry(&call_work<std::remove_reference_t<Work>>, &work);
+  const bool marks = std::getenv("CHATTER_STEP_MARKS") != nullptr;
+  if (marks) std::raise(SIGTRAP);
+  const int out = measured_steps_entry(&call_work<std::remove_reference_t<Work>>, &work);
+  if (marks) std::raise(SIGTRAP);
+  return out;
 }
 
 // The events of one step from each state (summed, so that no step is optimised away).
@@ -83,7 +93,10 @@ int report(std::size_t states, int events) {
 }
 
 int usage() {
-  std::fputs("usage: impact_counts double|long-double|quad|mpfr50|ball100|ball1000 forward|backward KAPPA N\n", stderr);
+  std::fputs(
+      "usage: impact_counts double|long-double|quad|mpfr50|ball100|ball1000|lanes-v3|lanes-v4 forward|backward KAPPA "
+      "N\n",
+      stderr);
   return 2;
 }
 
@@ -133,7 +146,34 @@ int main(int argc, char** argv) {
                     return step_each(orbit, [&](const impact_state<ball>& x) { return map.backward(x); });
                   }));
   };
+  auto on_lanes = [&](lane_isa isa) {
+    if (!runs_lanes(isa)) {
+      std::fprintf(stderr, "error: this processor (or valgrind) does not run the lanes of %s\n",
+                   std::string(to_string(isa)).c_str());
+      return 2;
+    }
+    const std::vector<impact_state<double>> states = sampled_states<double>(kappa_value, impacts);
+    const zeno_map<double> plain{impact_map<double>{parameters<double>(kappa_value, 0.8)}, zeno_policy::underflow};
+    std::vector<lane_orbit> orbits;
+    orbits.reserve(states.size());
+    for (const impact_state<double>& x : states) {
+      orbits.push_back({&plain, x, 1, backward ? direction::backward : direction::forward});
+    }
+    std::vector<step_result<double>> kept(states.size());
+    std::vector<std::int64_t> kept_count(states.size());
+    std::vector<orbit_end<double>> ends(states.size());
+    const int events = measured_steps([&] {
+      lane_orbits(static_cast<std::int64_t>(orbits.size()), orbits.data(),
+                  {0, 1, kept.data(), kept_count.data(), ends.data()}, isa);
+      int sum = 0;
+      for (const step_result<double>& r : kept) sum += static_cast<int>(r.what);
+      return sum;
+    });
+    return report(states.size(), events);
+  };
   if (type == "double") return floating.operator()<double>();
+  if (type == "lanes-v3") return on_lanes(lane_isa::x86_64_v3);
+  if (type == "lanes-v4") return on_lanes(lane_isa::x86_64_v4);
   if (type == "long-double") return floating.operator()<long double>();
   if (type == "quad") return floating.operator()<quad>();
   if (type == "mpfr50") return floating.operator()<mpfr50>();

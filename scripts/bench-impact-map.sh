@@ -5,21 +5,23 @@
 #     `-n 1`, at kappa = 1.1 and 1.8;
 #  2. instructions per impact of P and P^-1 in every precision on fixed states (build/bin/impact_counts
 #     under callgrind, counting only its measured steps: counts, not seconds, so the machine's load
-#     does not enter);
+#     does not enter), and in double on the SIMD lanes of x86-64-v3 (valgrind runs no AVX-512) and,
+#     by single-stepping (build/bin/step_count), of x86-64-v4;
 #  3. impacts per second of the same workloads (build/bin/bench_impact_map, bench_ball_map), each
 #     as a multiple of one dependent sincos timed in the same run: libm's in double for the
 #     floating-point types, Arb's at the same precision for the balls; in double also P and P^-1
 #     on each state of the orbit alone, scalar and batched on the SIMD lanes (lanes_of_orbit).
 # Needs a Release build with the benchmarks. Run: scripts/bench-impact-map.sh [BUILD_DIR]
-# (about 10 minutes, most of it callgrind).
+# (about 12 minutes, most of it callgrind and single-stepping).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 chatter=$build/bin/chatter
 counts=$build/bin/impact_counts
+step_count=$build/bin/step_count
 bench=$build/bin/bench_impact_map
 ball_bench=$build/bin/bench_ball_map
-for tool in "$chatter" "$counts" "$bench" "$ball_bench"; do
+for tool in "$chatter" "$counts" "$step_count" "$bench" "$ball_bench"; do
   [ -x "$tool" ] || { echo "error: $tool not built (cmake --build $build)" >&2; exit 2; }
 done
 command -v valgrind >/dev/null || { echo "error: valgrind not found (apt-get install valgrind)" >&2; exit 2; }
@@ -50,12 +52,25 @@ while read -r type n kappas; do
   done
 done <<'TYPES'
 double 20000 1.1 1.8
+lanes-v3 20000 1.1 1.8
 long-double 20000 1.1 1.8
 quad 2000 1.1 1.8
 mpfr50 2000 1.1 1.8
 ball100 20 1.8
 ball1000 20 1.8
 TYPES
+
+echo "## Instructions per impact on the lanes of x86-64-v4 (step_count: valgrind runs no AVX-512)"
+# Single-stepping runs at some 10^4 instructions a second: fewer states.
+if "$counts" lanes-v4 forward 1.1 0 >/dev/null 2>&1; then
+  for kappa in 1.1 1.8; do
+    forward=$("$step_count" "$counts" lanes-v4 forward "$kappa" 1000 | tail -n 1)
+    backward=$("$step_count" "$counts" lanes-v4 backward "$kappa" 1000 | tail -n 1)
+    echo "lanes-v4, kappa = $kappa: P $((forward / 1000)), P^-1 $((backward / 1000))"
+  done
+else
+  echo "this processor does not run the lanes of x86-64-v4"
+fi
 
 echo "## Impacts per second, and time per impact in dependent sincos"
 json=$(mktemp)

@@ -30,7 +30,7 @@ inline void sin_cos_pi(const lane_double& x, lane_double& s, lane_double& c, lan
   lane_double sr;
   lane_double cr;
   chatter::detail::sin_cos_pi_kernel(r, sr, cr);
-  const lane_int quadrant = to_int(2 * half_turns);  // its two low bits
+  const lane_int quadrant = whole_to_int(2 * half_turns);  // its two low bits (|n| <= 2^51)
   const lane_mask swap = has_bit(quadrant, 1);
   const lane_double sin_sign = select(has_bit(quadrant, 2), splat(-1.0), splat(1.0));
   const lane_double cos_sign = select(has_bit(plus(quadrant, 1), 2), splat(-1.0), splat(1.0));

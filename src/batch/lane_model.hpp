@@ -10,9 +10,9 @@
 
 namespace chatter::detail {
 
-// Lanes a batch unit advances together: one 512-bit register of doubles. (Two or more registers,
-// which the lanes support, measured slower in bench_brute_force: the searches' loops run for the
-// slowest of more lanes, and the registers do not hold twice the values.)
+// Lanes a batch unit advances together: eight doubles, one AVX-512 register or two AVX2 ones.
+// (Sixteen or more, which the lanes support, measured slower in bench_brute_force: the searches'
+// loops run for the slowest of more lanes, and the registers do not hold twice the values.)
 inline constexpr int lane_count = 8;
 
 // One double or one flag per lane, in memory (the batch units load them into registers).
@@ -51,7 +51,8 @@ bool takes_chattering_tail(const zeno_map<double>& z, const impact_state<double>
 bool pass_lane_cycles(cycle_watch<double>& watch, std::int64_t last_passable, std::int64_t& n, double& periods,
                       const impact_state<double>& x);
 
-// The lanes' run, compiled for x86-64-v4 (lane_orbits_x86_64_v4.cpp).
+// The lanes' run, compiled for x86-64-v3 and x86-64-v4 (lane_orbits_x86_64_v3.cpp, ..._v4.cpp).
+void lane_orbits_x86_64_v3(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out);
 void lane_orbits_x86_64_v4(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out);
 
 }  // namespace chatter::detail

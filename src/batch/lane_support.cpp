@@ -1,6 +1,8 @@
 // The scalar side of the lanes: their model, the scalar steps they hand back, and the choice
 // between the lanes and the scalar iteration.
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "chatter/batch/lane_orbits.hpp"
 #include "chatter/counted_map.hpp"
@@ -93,28 +95,65 @@ void scalar_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbi
 }  // namespace
 }  // namespace detail
 
-bool lane_orbits_available() {
-#if defined(CHATTER_HAVE_LANES_X86_64_V4)
+std::string_view to_string(lane_isa isa) {
+  switch (isa) {
+    case lane_isa::none:
+      return "none";
+    case lane_isa::x86_64_v3:
+      return "x86-64-v3";
+    case lane_isa::x86_64_v4:
+      return "x86-64-v4";
+  }
+  return "?";
+}
+
+bool runs_lanes(lane_isa isa) {
+#if defined(CHATTER_HAVE_LANES_X86_64)
   // pi and 2 pi as the lanes write them (lane_map.hpp).
   static const bool constants_agree = pi<double>() == 0x1.921fb54442d18p+1 && two_pi<double>() == 0x1.921fb54442d18p+2;
-  // x86-64-v4, by its features (clang knows no level names here).
-  static const bool v4 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+  // The levels by their features (clang knows no level names here): of x86-64-v3 those clang can
+  // ask for, as F16C, LZCNT and MOVBE came with every processor that has these.
+  static const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  static const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                          __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
                          __builtin_cpu_supports("avx512vl");
-  return constants_agree && v4;
-#else
+  switch (isa) {
+    case lane_isa::none:
+      return true;
+    case lane_isa::x86_64_v3:
+      return constants_agree && v3;
+    case lane_isa::x86_64_v4:
+      return constants_agree && v4;
+  }
   return false;
+#else
+  return isa == lane_isa::none;
 #endif
 }
 
-void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out) {
-#if defined(CHATTER_HAVE_LANES_X86_64_V4)
-  if (lane_orbits_available()) {
-    detail::lane_orbits_x86_64_v4(count, orbits, out);
-    return;
+lane_isa widest_lanes() {
+  for (lane_isa isa : {lane_isa::x86_64_v4, lane_isa::x86_64_v3}) {
+    if (runs_lanes(isa)) return isa;
   }
+  return lane_isa::none;
+}
+
+bool lane_orbits_available() { return widest_lanes() != lane_isa::none; }
+
+void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out, lane_isa isa) {
+  if (!runs_lanes(isa)) {
+    throw error("this processor does not run the lanes built for " + std::string(to_string(isa)));
+  }
+#if defined(CHATTER_HAVE_LANES_X86_64)
+  if (isa == lane_isa::x86_64_v4) return detail::lane_orbits_x86_64_v4(count, orbits, out);
+  if (isa == lane_isa::x86_64_v3) return detail::lane_orbits_x86_64_v3(count, orbits, out);
 #endif
   detail::scalar_orbits(count, orbits, out);
+}
+
+void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out) {
+  lane_orbits(count, orbits, out, widest_lanes());
 }
 
 }  // namespace chatter

@@ -32,12 +32,13 @@ struct run_result {
   std::vector<std::int64_t> scalar;
 };
 
-run_result on_lanes(const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
+run_result on_lanes(lane_isa isa, const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
   run_result r{std::vector<step_result<double>>(orbits.size() * static_cast<std::size_t>(slots)),
                std::vector<std::int64_t>(orbits.size()), std::vector<orbit_end<double>>(orbits.size()),
                std::vector<std::int64_t>(orbits.size(), -1), std::vector<std::int64_t>(orbits.size(), -1)};
   lane_orbits(static_cast<std::int64_t>(orbits.size()), orbits.data(),
-              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data(), r.computed.data(), r.scalar.data()});
+              {after, slots, r.kept.data(), r.kept_count.data(), r.ends.data(), r.computed.data(), r.scalar.data()},
+              isa);
   return r;
 }
 
@@ -49,8 +50,8 @@ orbit_end<double> scalar_orbit(const lane_orbit& o, Observer&& observer) {
 }
 
 // Compares each orbit with iterate_periodic; returns the number of differing orbits.
-int differing_orbits(const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
-  const run_result lanes = on_lanes(orbits, after, slots);
+int differing_orbits(lane_isa isa, const std::vector<lane_orbit>& orbits, std::int64_t after, std::int64_t slots) {
+  const run_result lanes = on_lanes(isa, orbits, after, slots);
   int differing = 0;
   for (std::size_t i = 0; i < orbits.size(); ++i) {
     std::vector<step_result<double>> kept;
@@ -73,13 +74,36 @@ int differing_orbits(const std::vector<lane_orbit>& orbits, std::int64_t after, 
   return differing;
 }
 
-class LaneOrbits : public ::testing::Test {
+TEST(LaneIsa, TheWidestIsOneThisProcessorRuns) {
+  EXPECT_TRUE(runs_lanes(lane_isa::none));
+  EXPECT_TRUE(runs_lanes(widest_lanes()));
+  EXPECT_EQ(lane_orbits_available(), widest_lanes() != lane_isa::none);
+  if (runs_lanes(lane_isa::x86_64_v4)) {
+    EXPECT_TRUE(runs_lanes(lane_isa::x86_64_v3));  // v4 includes v3
+    EXPECT_EQ(widest_lanes(), lane_isa::x86_64_v4);
+  }
+  for (lane_isa isa : {lane_isa::x86_64_v3, lane_isa::x86_64_v4}) {
+    if (!runs_lanes(isa)) {
+      EXPECT_THROW(lane_orbits(0, nullptr, {0, 1, nullptr, nullptr, nullptr}, isa), error);
+    }
+  }
+  EXPECT_EQ(to_string(lane_isa::x86_64_v3), "x86-64-v3");
+  EXPECT_EQ(to_string(lane_isa::x86_64_v4), "x86-64-v4");
+}
+
+// Each test on the lanes of each instruction set that this processor runs.
+class LaneOrbits : public ::testing::TestWithParam<lane_isa> {
  protected:
   void SetUp() override {
-    if (!lane_orbits_available())
-      GTEST_SKIP() << "this processor has no x86-64-v4 lanes: lane_orbits is the scalar one";
+    if (!runs_lanes(GetParam())) GTEST_SKIP() << "this processor does not run the lanes of " << to_string(GetParam());
   }
 };
+
+INSTANTIATE_TEST_SUITE_P(Levels, LaneOrbits, ::testing::Values(lane_isa::x86_64_v3, lane_isa::x86_64_v4),
+                         [](const ::testing::TestParamInfo<lane_isa>& level) {
+                           return level.param == lane_isa::x86_64_v3 ? std::string("x86_64_v3")
+                                                                     : std::string("x86_64_v4");
+                         });
 
 // Orbits over Fig. 5's range of kappa (below 1 the ball never lifts off; above, chaos and
 // chattering): `starts` from each of `kappas` kappas, orbit ic of a kappa steps_of(ic) long.
@@ -104,28 +128,28 @@ struct fig5_orbits {
 };
 
 // Under each accumulation policy, every step kept, so a lane's first wrong bit shows at once.
-TEST_F(LaneOrbits, EveryStepOfFig5OrbitsIsTheScalarOnes) {
+TEST_P(LaneOrbits, EveryStepOfFig5OrbitsIsTheScalarOnes) {
   for (zeno_policy policy : {zeno_policy::resolve, zeno_policy::stall, zeno_policy::underflow}) {
     const fig5_orbits o(policy, 24, 5, [](std::int64_t) { return std::int64_t{3000}; });
-    EXPECT_EQ(differing_orbits(o.orbits, 0, 3000), 0) << "policy " << static_cast<int>(policy);
+    EXPECT_EQ(differing_orbits(GetParam(), o.orbits, 0, 3000), 0) << "policy " << static_cast<int>(policy);
   }
 }
 
 // A diagram's run: the transient hidden, so the lanes pass over the exact cycles that the orbits
 // settle on (cycle_watch.hpp); the kept steps and ends against iterate_periodic, which takes
 // every step. Orbits of 3000 + 10 steps, and some of 3000: the last hidden step ends them.
-TEST_F(LaneOrbits, OrbitsPastHiddenCyclesAreTheScalarOnes) {
+TEST_P(LaneOrbits, OrbitsPastHiddenCyclesAreTheScalarOnes) {
   for (zeno_policy policy : {zeno_policy::resolve, zeno_policy::underflow}) {
     const fig5_orbits o(policy, 40, 4, [](std::int64_t ic) { return std::int64_t{ic == 3 ? 3000 : 3010}; });
-    EXPECT_EQ(differing_orbits(o.orbits, 3000, 10), 0) << "policy " << static_cast<int>(policy);
+    EXPECT_EQ(differing_orbits(GetParam(), o.orbits, 3000, 10), 0) << "policy " << static_cast<int>(policy);
   }
 }
 
 // The lanes pass over the same cycles as iterate_periodic_after: each orbit's computed steps are
 // the scalar count, and on Fig. 5's periodic windows they are far fewer than the orbit's steps.
-TEST_F(LaneOrbits, PassOverTheCyclesTheScalarIterationPassesOver) {
+TEST_P(LaneOrbits, PassOverTheCyclesTheScalarIterationPassesOver) {
   const fig5_orbits o(zeno_policy::resolve, 40, 4, [](std::int64_t) { return std::int64_t{3010}; });
-  const run_result lanes = on_lanes(o.orbits, 3000, 10);
+  const run_result lanes = on_lanes(GetParam(), o.orbits, 3000, 10);
   std::int64_t steps = 0;
   std::int64_t computed = 0;
   for (std::size_t i = 0; i < o.orbits.size(); ++i) {
@@ -155,12 +179,12 @@ double handed_back(const run_result& r) {
 // their flights grow long), and one step back from each state of forward orbits, forward and
 // backward orbits of the same maps interleaved, so that lanes change direction. The lanes take
 // nearly all of these steps themselves.
-TEST_F(LaneOrbits, BackwardOrbitsAreTheScalarOnes) {
+TEST_P(LaneOrbits, BackwardOrbitsAreTheScalarOnes) {
   const fig5_orbits o(zeno_policy::underflow, 24, 5, [](std::int64_t) { return std::int64_t{40}; });
   std::vector<lane_orbit> backward = o.orbits;
   for (lane_orbit& orbit : backward) orbit.dir = direction::backward;
-  EXPECT_EQ(differing_orbits(backward, 0, 40), 0);
-  EXPECT_LT(handed_back(on_lanes(backward, 0, 40)), 0.02);
+  EXPECT_EQ(differing_orbits(GetParam(), backward, 0, 40), 0);
+  EXPECT_LT(handed_back(on_lanes(GetParam(), backward, 0, 40)), 0.02);
 
   std::vector<lane_orbit> mixed;
   for (const lane_orbit& orbit : o.orbits) {
@@ -171,13 +195,13 @@ TEST_F(LaneOrbits, BackwardOrbitsAreTheScalarOnes) {
       }
     });
   }
-  EXPECT_EQ(differing_orbits(mixed, 0, 1), 0);
-  EXPECT_LT(handed_back(on_lanes(mixed, 0, 1)), 0.2);
+  EXPECT_EQ(differing_orbits(GetParam(), mixed, 0, 1), 0);
+  EXPECT_LT(handed_back(on_lanes(GetParam(), mixed, 0, 1)), 0.2);
 }
 
 // Starts the lanes hand to the scalar map (w = 0, D and A phases, a far flight, an escape, a
 // grazing-prone kappa = 1 exactly), whole periods in tau, and orbits of 0 and 1 steps.
-TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
+TEST_P(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
   std::vector<zeno_map<double>> maps;
   for (double kappa : {1.0, 1.3, 1.8, 4.5}) {
     maps.emplace_back(impact_map<double>{parameters<double>(kappa, 0.8)}, zeno_policy::resolve);
@@ -198,10 +222,10 @@ TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
     }
     for (int i = 0; i < 40; ++i) orbits.push_back({&z, {4 * u(rng) - 2, std::pow(10.0, 6 * u(rng) - 5)}, 500});
   }
-  EXPECT_EQ(differing_orbits(orbits, 0, 500), 0);
+  EXPECT_EQ(differing_orbits(GetParam(), orbits, 0, 500), 0);
   // A step from rest (a stick, or no flight at all) is the scalar map's; the flights that follow
   // are mostly the lanes'.
-  const run_result lanes = on_lanes(orbits, 0, 500);
+  const run_result lanes = on_lanes(GetParam(), orbits, 0, 500);
   for (std::size_t i = 0; i < orbits.size(); ++i) {
     if (orbits[i].steps == 1 && orbits[i].start.w == 0) {
       EXPECT_EQ(lanes.scalar[i], 1) << "orbit " << i;
@@ -214,7 +238,7 @@ TEST_F(LaneOrbits, OddStartsAndLengthsAreTheScalarOnes) {
 // holds double to it): random states, and states 1e-9 in w below and above the grazing set
 // B^1 = P^-1(tau, 0), where P is discontinuous (below the ball dips under the table and lands with
 // w ~ 1e-4 near tau; above it flies on to a much later impact; core/grazing_set.hpp).
-TEST_F(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazingSet) {
+TEST_P(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazingSet) {
   struct probe {
     double kappa;
     impact_state<double> x;
@@ -239,7 +263,7 @@ TEST_F(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazing
     maps.emplace_back(impact_map<double>{parameters<double>(p.kappa, 0.8)}, zeno_policy::underflow);
     orbits.push_back({&maps.back(), p.x, 1});
   }
-  const run_result lanes = on_lanes(orbits, 0, 1);
+  const run_result lanes = on_lanes(GetParam(), orbits, 0, 1);
   int dips = 0;
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const probe& p = probes[i];
@@ -265,8 +289,9 @@ TEST_F(LaneOrbits, OneStepAgreesWithFiftyDigitsOnRandomStatesAndNextToTheGrazing
   EXPECT_EQ(dips, 21);
 }
 
-// The diagram itself, on lanes and on the scalar iteration, with threads.
-TEST_F(LaneOrbits, BruteForceDiagramIsTheScalarOne) {
+// The diagram itself, on the widest lanes and on the scalar iteration, with threads.
+TEST(LaneDiagram, BruteForceDiagramIsTheScalarOne) {
+  if (!lane_orbits_available()) GTEST_SKIP() << "this processor runs no lanes: lane_orbits is the scalar one";
   brute_force_settings<double> s;
   s.kappa = linear_grid<double>{0.9, 2.0, 30};
   s.r = 0.8;

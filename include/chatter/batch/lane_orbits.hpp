@@ -1,10 +1,11 @@
 #pragma once
-// Many independent orbits of zeno_map<double> (or of P^-1) at once, on SIMD lanes (AVX-512: eight
-// doubles a register), for sweeps: each orbit is iterate_periodic's, bit for bit (steps the lanes
-// do not take themselves go to the scalar map), whatever the number, grouping and directions of
-// the orbits.
+// Many independent orbits of zeno_map<double> (or of P^-1) at once, on SIMD lanes (eight doubles:
+// one AVX-512 register, or two AVX2 ones), for sweeps: each orbit is iterate_periodic's, bit for
+// bit (steps the lanes do not take themselves go to the scalar map), whatever the number, grouping
+// and directions of the orbits and the instruction set.
 // tests/batch/lane_orbits_test.cpp compares them with the scalar iteration.
 #include <cstdint>
+#include <string_view>
 
 #include "chatter/accumulation.hpp"
 #include "chatter/iterate.hpp"
@@ -37,10 +38,23 @@ struct lane_orbit_outputs {
   std::int64_t* scalar = nullptr;
 };
 
-// Whether this processor runs the lanes (x86-64-v4: AVX-512 F, BW, CD, DQ, VL). Elsewhere
-// lane_orbits takes the scalar iteration, with the same results.
+// The instruction sets the lanes are built for; none stands for the scalar iteration.
+enum class lane_isa { none, x86_64_v3, x86_64_v4 };
+std::string_view to_string(lane_isa isa);
+
+// Whether this processor runs the lanes built for isa (x86-64-v3: AVX2, FMA, BMI1 and 2;
+// x86-64-v4: AVX-512 F, BW, CD, DQ and VL besides). none: always.
+bool runs_lanes(lane_isa isa);
+// The widest lanes this processor runs, none if it runs neither.
+lane_isa widest_lanes();
+// Whether it runs any (widest_lanes() is not none). Elsewhere lane_orbits takes the scalar
+// iteration, with the same results.
 bool lane_orbits_available();
 
+// The orbits on the widest lanes this processor runs.
 void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out);
+// The same on the lanes of isa (which runs_lanes must allow: else chatter::error), for tests and
+// benchmarks; the results do not depend on it.
+void lane_orbits(std::int64_t count, const lane_orbit* orbits, const lane_orbit_outputs& out, lane_isa isa);
 
 }  // namespace chatter
