@@ -1,6 +1,7 @@
 // Counts the instructions a program executes between its first two SIGTRAPs, by single-stepping
 // it under ptrace: for code that callgrind cannot run (valgrind has no AVX-512). Each step is one
-// instruction, except that a string instruction with a rep prefix steps once per repetition.
+// instruction, except that a string instruction with a rep prefix steps once per repetition. Only
+// the program's first thread is traced, so the work must run on it.
 //
 //   step_count PROGRAM [ARGUMENTS...]
 //
