@@ -85,13 +85,15 @@ add_library(chatter::chatter ALIAS chatter)
 # multiply-adds: each lane must round as the scalar map, built for the baseline, does. GCC inlines
 # the lanes' functions whole only with larger limits (on AVX2 every operation is two registers):
 # 10 to 30 % faster there, measured with bench_impact_map's lanes_of_orbit.
+# chatter_lane_unit adds one such unit to a target (the tests' probes of the lanes use it too).
+function(chatter_lane_unit target source level)
+  target_sources(${target} PRIVATE ${source})
+  set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS
+    "-march=x86-64-v${level};-ffp-contract=off;-Wno-psabi;$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-single=2000;--param=inline-unit-growth=400;--param=large-function-growth=1000>")
+endfunction()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
-  set(chatter_lane_inlining
-    "$<$<CXX_COMPILER_ID:GNU>:--param=max-inline-insns-single=2000;--param=inline-unit-growth=400;--param=large-function-growth=1000>")
   foreach(level 3 4)
-    target_sources(chatter PRIVATE src/batch/lane_orbits_x86_64_v${level}.cpp)
-    set_source_files_properties(src/batch/lane_orbits_x86_64_v${level}.cpp PROPERTIES
-      COMPILE_OPTIONS "-march=x86-64-v${level};-ffp-contract=off;-Wno-psabi;${chatter_lane_inlining}")
+    chatter_lane_unit(chatter src/batch/lane_orbits_x86_64_v${level}.cpp ${level})
   endforeach()
   set_source_files_properties(src/batch/lane_support.cpp PROPERTIES
     COMPILE_DEFINITIONS CHATTER_HAVE_LANES_X86_64)

@@ -41,7 +41,7 @@ bool stopped(pid_t child, int* status) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fputs("usage: step_count PROGRAM [ARGUMENTS...]\n", stderr);
+    std::fputs("error: step_count needs a program to run (step_count PROGRAM [ARGUMENTS...])\n", stderr);
     return 2;
   }
   const pid_t child = fork();

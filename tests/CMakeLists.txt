@@ -23,9 +23,7 @@ chatter_test(batch Threads::Threads)
 # The lanes' kernels on each instruction set, built as the library's units of the lanes are.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
   foreach(level 3 4)
-    target_sources(batch_tests PRIVATE batch/lane_map_probe_x86_64_v${level}.cpp)
-    set_source_files_properties(batch/lane_map_probe_x86_64_v${level}.cpp PROPERTIES
-      COMPILE_OPTIONS "-march=x86-64-v${level};-ffp-contract=off;-Wno-psabi")
+    chatter_lane_unit(batch_tests batch/lane_map_probe_x86_64_v${level}.cpp ${level})
   endforeach()
   target_include_directories(batch_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/batch)
   target_compile_definitions(batch_tests PRIVATE CHATTER_HAVE_LANE_PROBES)
