@@ -58,6 +58,8 @@ target_compile_options(chatter_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 
 add_library(chatter
   src/instantiate_double.cpp
+  src/instantiate_double_x86_64_v3.cpp
+  src/scalar_isa.cpp
   src/instantiate_long_double.cpp
   src/instantiate_quad.cpp
   src/instantiate_mpfr50.cpp
@@ -95,6 +97,14 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
   foreach(level 3 4)
     chatter_lane_unit(chatter src/batch/lane_orbits_x86_64_v${level}.cpp ${level})
   endforeach()
+  # The scalar map's steps for x86-64-v3 (scalar_isa.hpp), with GCC only: its flatten inlines
+  # the whole step into the unit's own functions, where clang's (14) inlines one level and leaves
+  # the rest as functions the linker may share with the baseline's code. Elsewhere the same
+  # source builds for the baseline and is never chosen.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(src/instantiate_double_x86_64_v3.cpp PROPERTIES COMPILE_OPTIONS
+      "-march=x86-64-v3;-ffp-contract=off")
+  endif()
   set_source_files_properties(src/batch/lane_support.cpp PROPERTIES
     COMPILE_DEFINITIONS CHATTER_HAVE_LANES_X86_64)
 endif()

@@ -79,6 +79,15 @@ void backward_of_orbit(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * impacts);
 }
 
+// forward_orbit<double> on the scalar map's baseline build (chatter/scalar_isa.hpp), to set beside
+// the build this processor runs by default: the same bits, other instructions.
+void forward_orbit_baseline(benchmark::State& state) {
+  const scalar_isa before = scalar_map_isa();
+  use_scalar_map_isa(scalar_isa::baseline);
+  forward_orbit<double>(state);
+  use_scalar_map_isa(before);
+}
+
 // P applied to every state of that orbit, each step on its own (no step waits on another).
 void forward_of_orbit(benchmark::State& state) {
   const zeno_map<double> plain{impact_map<double>{parameters<double>(static_cast<double>(state.range(0)) / 1000, r)},
@@ -127,6 +136,7 @@ constexpr std::int64_t million = 1000000;
 BENCHMARK(dependent_sincos);
 BENCHMARK(dependent_sin_cos_pi);
 BENCHMARK(forward_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
+BENCHMARK(forward_orbit_baseline)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(backward_of_orbit<double>)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(forward_of_orbit)->Args({1100, million})->Args({1800, million})->Unit(benchmark::kMillisecond);
 BENCHMARK(lanes_of_orbit)

@@ -10,10 +10,11 @@
 // or P^-1 applied once to each. The states do not depend on TYPE nor on the last bits of its
 // solver, as a type's own chaotic orbit would (a change of the last bits moves it into other
 // chattering episodes). The balls: the first N impacts of the detachment trajectory at
-// kappa = 1.8, as bench_ball_map, P or then P^-1 on each state reached. TYPE: double,
-// long-double, quad, mpfr50, ball100, ball1000, or lanes-v3 and lanes-v4: the double states as
-// orbits of one step on the SIMD lanes of x86-64-v3 or v4 (batch/lane_orbits.hpp; valgrind runs
-// only the first). Instructions per impact: the count / N.
+// kappa = 1.8, as bench_ball_map, P or then P^-1 on each state reached. TYPE: double (the scalar
+// map's build this processor runs by default), double-baseline (its baseline build), long-double,
+// quad, mpfr50, ball100, ball1000, or lanes-v3 and lanes-v4: the double states as orbits of one
+// step on the SIMD lanes of x86-64-v3 or v4 (batch/lane_orbits.hpp; valgrind runs only the
+// first). Instructions per impact: the count / N.
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -94,7 +95,8 @@ int report(std::size_t states, int events) {
 
 int usage() {
   std::fputs(
-      "usage: impact_counts double|long-double|quad|mpfr50|ball100|ball1000|lanes-v3|lanes-v4 forward|backward KAPPA "
+      "usage: impact_counts double|double-baseline|long-double|quad|mpfr50|ball100|ball1000|lanes-v3|lanes-v4 "
+      "forward|backward KAPPA "
       "N\n",
       stderr);
   return 2;
@@ -172,6 +174,10 @@ int main(int argc, char** argv) {
     return report(states.size(), events);
   };
   if (type == "double") return floating.operator()<double>();
+  if (type == "double-baseline") {
+    use_scalar_map_isa(scalar_isa::baseline);
+    return floating.operator()<double>();
+  }
   if (type == "lanes-v3") return on_lanes(lane_isa::x86_64_v3);
   if (type == "lanes-v4") return on_lanes(lane_isa::x86_64_v4);
   if (type == "long-double") return floating.operator()<long double>();

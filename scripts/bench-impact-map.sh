@@ -2,7 +2,7 @@
 # The impact map against its targets, in the units they are stated in:
 #  1. instructions per impact of P (callgrind) as the targets define them:
 #     `chatter orbit --kappa K --r 0.8 --tau 0 --w 1 -n 100000 --summary` minus the same with
-#     `-n 1`, at kappa = 1.1 and 1.8;
+#     `-n 1`, at kappa = 1.1 and 1.8, on the scalar map's default build and its baseline one;
 #  2. instructions per impact of P and P^-1 in every precision on fixed states (build/bin/impact_counts
 #     under callgrind, counting only its measured steps: counts, not seconds, so the machine's load
 #     does not enter), and in double on the SIMD lanes of x86-64-v3 (valgrind runs no AVX-512) and,
@@ -30,12 +30,16 @@ instructions() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null | awk '/Collected/ { print $4 }'
 }
 
-echo "## Instructions per impact of P, chatter orbit (zeno resolve)"
+echo "## Instructions per impact of P, chatter orbit (zeno resolve), on each build of the scalar map"
 impacts=100000
-for kappa in 1.1 1.8; do
-  one=$(instructions "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n 1 --summary)
-  many=$(instructions "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n "$impacts" --summary)
-  echo "kappa = $kappa: $(((many - one) / (impacts - 1)))"
+for isa in default baseline; do
+  for kappa in 1.1 1.8; do
+    setting=()
+    [ "$isa" = default ] || setting=(env CHATTER_SCALAR_ISA="$isa")
+    one=$(instructions "${setting[@]}" "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n 1 --summary)
+    many=$(instructions "${setting[@]}" "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n "$impacts" --summary)
+    echo "$isa build, kappa = $kappa: $(((many - one) / (impacts - 1)))"
+  done
 done
 
 echo "## Instructions per impact on fixed states (impact_counts)"
@@ -52,6 +56,7 @@ while read -r type n kappas; do
   done
 done <<'TYPES'
 double 20000 1.1 1.8
+double-baseline 20000 1.1 1.8
 lanes-v3 20000 1.1 1.8
 long-double 20000 1.1 1.8
 quad 2000 1.1 1.8

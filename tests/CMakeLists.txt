@@ -70,4 +70,5 @@ if(TARGET chatter_python)
   set_tests_properties(python.example.fig5 PROPERTIES LABELS python TIMEOUT 120
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
-add_test(NAME batch.lane_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/lane_symbols_test.sh $<TARGET_FILE:chatter>)
+# The units built for wider instruction sets than the baseline keep their vector code to themselves.
+add_test(NAME isa_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/isa_symbols_test.sh $<TARGET_FILE:chatter>)

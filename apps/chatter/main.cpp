@@ -2,6 +2,7 @@
 // function and a run function; exceptions become exit codes here alone:
 // 0 success, 2 bad input (one 'error:' line on standard error), 3 internal error.
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -12,6 +13,7 @@
 #include "bifurcation_command.hpp"
 #include "build_info.hpp"
 #include "chatter/error.hpp"
+#include "chatter/scalar_isa.hpp"
 #include "classify_command.hpp"
 #include "discontinuity_command.hpp"
 #include "divergence_command.hpp"
@@ -87,6 +89,17 @@ std::string shortened(const std::string& message) {
   return out.size() > 4 * longest + 200 ? out.substr(0, 4 * longest + 200) + "..." : out;
 }
 
+// CHATTER_SCALAR_ISA=baseline or x86-64-v3 chooses the build of the scalar map's steps
+// (chatter/scalar_isa.hpp), to compare them: the results are the same.
+void apply_scalar_isa_environment() {
+  const char* name = std::getenv("CHATTER_SCALAR_ISA");
+  if (name == nullptr || *name == '\0') return;
+  for (const chatter::scalar_isa isa : {chatter::scalar_isa::baseline, chatter::scalar_isa::x86_64_v3}) {
+    if (chatter::to_string(isa) == name) return chatter::use_scalar_map_isa(isa);
+  }
+  throw chatter::error(std::string("CHATTER_SCALAR_ISA='") + name + "' must be baseline or x86-64-v3");
+}
+
 int run_cli(int argc, char** argv) {
   using namespace chatter::cli;
   CLI::App app{"chatter: exact nonsmooth dynamics of the harmonically excited bouncing ball"};
@@ -149,6 +162,7 @@ int run_cli(int argc, char** argv) {
   try {
     reject_unknown_subcommand(app, argc, argv);
     app.parse(argc, argv);
+    apply_scalar_isa_environment();
     for (const CLI::App* sub : app.get_subcommands()) require_shared_or_alone(sub->get_name());
     if (app.got_subcommand("map")) run_map(map, std::cin, std::cout);
     if (app.got_subcommand("orbit")) run_orbit(orbit, std::cout, *orbit_app);

@@ -21,6 +21,7 @@
 #include "chatter/real.hpp"
 #include "chatter/roots/first_landing.hpp"
 #include "chatter/roots/tolerance.hpp"
+#include "chatter/scalar_isa.hpp"
 
 namespace chatter {
 
@@ -92,6 +93,11 @@ class impact_map {
   const flight_constants<Real>& constants() const { return constants_; }
   // States with |tau| or a flight's phases beyond this escape (resolvable_span).
   const Real& resolvable() const { return resolvable_; }
+  // Whether the phases of a flight from tau with velocity v stay resolved.
+  bool resolves(const Real& tau, const Real& v) const {
+    using std::abs;
+    return abs(tau) < resolvable_ && v + constants_.kappa_over_pi + constants_.sqrt_kappa_over_pi < resolvable_;
+  }
 
   step_result<Real> forward(const impact_state<Real>& x) const { return decided_step(x, direction::forward); }
   step_result<Real> backward(const impact_state<Real>& x) const { return decided_step(x, direction::backward); }
@@ -112,12 +118,6 @@ class impact_map {
     const Real sticking = point_estimate(g.sticking_length);
     const Real piece_span = ldexp(lift_off < sticking ? lift_off : sticking, precision_bits<Real>() - 4);
     return piece_span < phase_span ? piece_span : phase_span;
-  }
-
-  // Whether the phases of a flight from tau with velocity v stay resolved.
-  bool resolves(const Real& tau, const Real& v) const {
-    using std::abs;
-    return abs(tau) < resolvable_ && v + constants_.kappa_over_pi + constants_.sqrt_kappa_over_pi < resolvable_;
   }
 
   // On enclosures a decision that the balls do not settle ends the step as event::undecided.
@@ -145,10 +145,6 @@ class impact_map {
   step_result<Real> forward_step(const impact_state<Real>& x) const;
   step_result<Real> backward_step(const impact_state<Real>& x) const;
 
-  // A flight that starts at reduced phase phi (or at the snapped boundary `set`)
-  // and runs in the direction `d`; returns the landing.
-  landing<Real> fly(const Real& phi, phase_set set, const Real& v, direction d) const;
-
   parameters<Real> params_;
   phase_geometry<Real> phases_;
   flight_constants<Real> constants_;
@@ -172,64 +168,108 @@ landing<Real> fly(const phase_geometry<Real>& g, const flight_constants<Real>& k
   return first_landing(f, start.pieces, tol);
 }
 
-// The same with the landing search, the root solver and the flight's evaluations inlined into
-// one function (flatten), for the hardware types, whose arithmetic is cheap beside the calls: out
-// of line, every sample and bracket goes through memory (in double 160 instructions an impact,
-// 11 % of them). The rarely taken paths stay out of line (noinline); the other types would only
-// pay compile time for it.
-template <real_number Real>
-[[gnu::flatten]] landing<Real> fly_inlined(const phase_geometry<Real>& g, const flight_constants<Real>& k,
-                                           const tolerance<Real>& tol, const Real& phi, phase_set set, const Real& v,
-                                           direction d) {
-  return fly(g, k, tol, phi, set, v, d);
-}
-
 }  // namespace detail
 
-template <real_number Real>
-landing<Real> impact_map<Real>::fly(const Real& phi, phase_set set, const Real& v, direction d) const {
-  if constexpr (std::is_floating_point_v<Real>) {
-    return detail::fly_inlined(phases_, constants_, tol_, phi, set, v, d);
-  } else {
-    return detail::fly(phases_, constants_, tol_, phi, set, v, d);
-  }
-}
+namespace detail {
 
-template <real_number Real>
-step_result<Real> impact_map<Real>::forward_step(const impact_state<Real>& x) const {
-  detail::check_state(x);
-  if (!resolves(x.tau, x.w)) return {x, event::escape, Real(0), 0};
+// P's step from x, with the flights fly(phi, set, v, direction) (flights() below, or their build for
+// another instruction set): the one text of the step for every build.
+template <real_number Real, class Fly>
+step_result<Real> forward_step(const impact_map<Real>& m, const impact_state<Real>& x, const Fly& fly) {
+  check_state(x);
+  if (!m.resolves(x.tau, x.w)) return {x, event::escape, Real(0), 0};
+  const phase_geometry<Real>& phases = m.phases();
   const Real base = floor_of(x.tau);
   const Real phi = x.tau - base;
-  phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
+  phase_set set = classify(phases, phi, tolerance<Real>::phase_snap(x.tau));
   Real start = x.tau;
   event what = event::flight;
   if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::attachment)) {
-    if (!phases_.lifts_off) return {x, event::rest, Real(0), 0};
+    if (!phases.lifts_off) return {x, event::rest, Real(0), 0};
     // Stick rule: rest until the next detachment instant, then fly from (tau_D, 0).
-    start = base + phases_.tau_d + (phi > phases_.tau_d ? Real(1) : Real(0));
+    start = base + phases.tau_d + (phi > phases.tau_d ? Real(1) : Real(0));
     set = phase_set::detachment;
     what = event::stick;
   }
   const landing<Real> l = fly(phi, set, x.w, direction::forward);
   if (l.grazing && what == event::flight) what = event::grazing;
-  const Real w_next = l.grazing ? Real(0) : Real(params_.r() * (Real(0) - l.velocity));  // never -0
+  const Real w_next = l.grazing ? Real(0) : Real(m.params().r() * (Real(0) - l.velocity));  // never -0
   return {{start + l.s, w_next}, what, l.s, l.evaluations};
+}
+
+// P^-1's step from x, likewise.
+template <real_number Real, class Fly>
+step_result<Real> backward_step(const impact_map<Real>& m, const impact_state<Real>& x, const Fly& fly) {
+  check_state(x);
+  const Real phi = reduce_phase(x.tau);
+  const phase_set set = classify(m.phases(), phi, tolerance<Real>::phase_snap(x.tau));
+  if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::detachment)) {
+    return {x, event::rest, Real(0), 0};  // resting: the past is not unique
+  }
+  const Real v = x.w / m.params().r();
+  if (!m.resolves(x.tau, v)) return {x, event::escape, Real(0), 0};
+  const landing<Real> l = fly(phi, set, v, direction::backward);
+  const Real w_prev = l.grazing ? Real(0) : Real(Real(0) - l.velocity);
+  return {{x.tau - l.s, w_prev}, l.grazing ? event::grazing : event::flight, l.s, l.evaluations};
+}
+
+// The flights of m, for the steps above.
+template <real_number Real>
+auto flights(const impact_map<Real>& m) {
+  return [&m](const Real& phi, phase_set set, const Real& v, direction d) {
+    return fly(m.phases(), m.constants(), m.tol(), phi, set, v, d);
+  };
+}
+
+// The steps with the landing search, the root solver and the flight's evaluations inlined into
+// them (flatten), for the hardware types, whose arithmetic is cheap beside the calls: out of line,
+// every sample, bracket and flight point goes through memory (in double 160 instructions an
+// impact, 11 % of them). The rarely taken paths stay out of line (noinline); the other types
+// would only pay compile time for it.
+template <real_number Real>
+[[gnu::flatten]] step_result<Real> forward_step_inlined(const impact_map<Real>& m, const impact_state<Real>& x) {
+  return forward_step(m, x, flights(m));
+}
+template <real_number Real>
+[[gnu::flatten]] step_result<Real> backward_step_inlined(const impact_map<Real>& m, const impact_state<Real>& x) {
+  return backward_step(m, x, flights(m));
+}
+
+namespace x86_64_v3 {
+// impact_map<double>'s steps built for x86-64-v3 (src/instantiate_double_x86_64_v3.cpp), without
+// contractions into fused multiply-adds: the same bits in fewer instructions (three-operand forms,
+// rounding in one instruction). Taken where scalar_map_isa() says so.
+step_result<double> forward_step(const impact_map<double>& m, const impact_state<double>& x);
+step_result<double> backward_step(const impact_map<double>& m, const impact_state<double>& x);
+// Whether that unit was built for x86-64-v3 (off x86-64, and with compilers whose inlining leaves
+// shared functions behind, it is built for the baseline and never chosen).
+extern const bool built;
+}  // namespace x86_64_v3
+
+}  // namespace detail
+
+template <real_number Real>
+step_result<Real> impact_map<Real>::forward_step(const impact_state<Real>& x) const {
+  if constexpr (std::is_same_v<Real, double>) {
+    if (detail::scalar_map_uses_x86_64_v3()) return detail::x86_64_v3::forward_step(*this, x);
+  }
+  if constexpr (std::is_floating_point_v<Real>) {
+    return detail::forward_step_inlined(*this, x);
+  } else {
+    return detail::forward_step(*this, x, detail::flights(*this));
+  }
 }
 
 template <real_number Real>
 step_result<Real> impact_map<Real>::backward_step(const impact_state<Real>& x) const {
-  detail::check_state(x);
-  const Real phi = reduce_phase(x.tau);
-  const phase_set set = classify(phases_, phi, tolerance<Real>::phase_snap(x.tau));
-  if (x.w == Real(0) && (set == phase_set::sticking || set == phase_set::detachment)) {
-    return {x, event::rest, Real(0), 0};  // resting: the past is not unique
+  if constexpr (std::is_same_v<Real, double>) {
+    if (detail::scalar_map_uses_x86_64_v3()) return detail::x86_64_v3::backward_step(*this, x);
   }
-  const Real v = x.w / params_.r();
-  if (!resolves(x.tau, v)) return {x, event::escape, Real(0), 0};
-  const landing<Real> l = fly(phi, set, v, direction::backward);
-  const Real w_prev = l.grazing ? Real(0) : Real(Real(0) - l.velocity);
-  return {{x.tau - l.s, w_prev}, l.grazing ? event::grazing : event::flight, l.s, l.evaluations};
+  if constexpr (std::is_floating_point_v<Real>) {
+    return detail::backward_step_inlined(*this, x);
+  } else {
+    return detail::backward_step(*this, x, detail::flights(*this));
+  }
 }
 
 }  // namespace chatter

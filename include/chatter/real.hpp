@@ -126,6 +126,7 @@ bool is_finite(const Real& x) {
 
 // floor(x): the whole periods of a phase. Double has a function of its own: the x86-64 baseline
 // has no rounding instruction (SSE4.1's roundsd), and there std::floor inlines to about 18.
+// Where the unit is built with one (the scalar map's x86-64-v3 flight), std::floor is that one.
 template <real_number Real>
 Real floor_of(const Real& x) {
   using std::floor;
@@ -136,9 +137,13 @@ Real floor_of(const Real& x) {
 // rounding to nearest, as in sin_cos_pi), its sign put back (-0 stays -0), and one less where
 // that rounded up.
 inline double floor_of(const double& x) {
+#if defined(__SSE4_1__)
+  return std::floor(x);
+#else
   if (!(std::abs(x) < 0x1p52)) return x;  // whole already, or not finite
   const double nearest = std::copysign((std::abs(x) + 0x1p52) - 0x1p52, x);
   return nearest > x ? nearest - 1 : nearest;
+#endif
 }
 
 // The three answers of a decision. Every comparison the algorithms make is one: for the

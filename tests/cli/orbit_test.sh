@@ -23,4 +23,13 @@ under=$("$chatter" orbit --kappa 1.8 --r 0.8 -n 20000 --zeno underflow | grep -c
 [ "$under" -ge 3 ] && pass || fail "underflow accumulations: $under"
 expect_error "bad zeno" "" orbit --kappa 1.1 --r 0.8 -n 3 --zeno never
 
+# CHATTER_SCALAR_ISA: both builds of the scalar map give the same orbit to the bit.
+base=$(CHATTER_SCALAR_ISA=baseline "$chatter" orbit --kappa 1.8 --r 0.8 -n 3000 | md5sum)
+wide=$("$chatter" orbit --kappa 1.8 --r 0.8 -n 3000 | md5sum)
+[ "$base" = "$wide" ] && pass || fail "CHATTER_SCALAR_ISA=baseline changes the orbit"
+empty=$(CHATTER_SCALAR_ISA= "$chatter" orbit --kappa 1.8 --r 0.8 -n 3000 | md5sum)
+[ "$empty" = "$wide" ] && pass || fail "an empty CHATTER_SCALAR_ISA is not the default"
+CHATTER_SCALAR_ISA=avx9 expect_error_saying "bad CHATTER_SCALAR_ISA" "CHATTER_SCALAR_ISA='avx9' must be baseline or x86-64-v3" "" \
+  orbit --kappa 1.8 --r 0.8 -n 3
+
 finish
