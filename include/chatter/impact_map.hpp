@@ -168,10 +168,6 @@ landing<Real> fly(const phase_geometry<Real>& g, const flight_constants<Real>& k
   return first_landing(f, start.pieces, tol);
 }
 
-}  // namespace detail
-
-namespace detail {
-
 // P's step from x, with the flights fly(phi, set, v, direction) (flights() below, or their build for
 // another instruction set): the one text of the step for every build.
 template <real_number Real, class Fly>
