@@ -50,22 +50,25 @@ void PrintTo(const outcome& o, std::ostream* out) {
        << o.error << "'";
 }
 
+outcome of(const step_result<double>& r) {
+  return {std::bit_cast<std::uint64_t>(r.state.tau),
+          std::bit_cast<std::uint64_t>(r.state.w),
+          std::bit_cast<std::uint64_t>(r.flight_time),
+          r.what,
+          r.evaluations,
+          r.tail_impacts,
+          {}};
+}
+
 template <class Step>
 outcome run(Step&& step) {
-  outcome o;
   try {
-    const step_result<double> r = step();
-    o = {std::bit_cast<std::uint64_t>(r.state.tau),
-         std::bit_cast<std::uint64_t>(r.state.w),
-         std::bit_cast<std::uint64_t>(r.flight_time),
-         r.what,
-         r.evaluations,
-         r.tail_impacts,
-         {}};
+    return of(step());
   } catch (const error& e) {
+    outcome o;
     o.error = e.what();
+    return o;
   }
-  return o;
 }
 
 // The states both builds are held to: random ones over several periods and velocities, and those
@@ -150,12 +153,12 @@ TEST(ScalarIsa, BothBuildsFollowTheSameOrbits) {
       impact_state<double> x{0, 1};
       for (int n = 0; n < 20000; ++n) {
         const step_result<double> s = map(x);
-        steps.push_back(run([&] { return s; }));
+        steps.push_back(of(s));
         x = s.state;
       }
       for (int n = 0; n < 2000; ++n) {  // and back, by P^-1
         const step_result<double> s = map.map().backward(x);
-        steps.push_back(run([&] { return s; }));
+        steps.push_back(of(s));
         if (s.what == event::rest || s.what == event::escape) break;
         x = s.state;
       }
