@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <type_traits>
 
 #include "chatter/error.hpp"
 #include "chatter/impact_map.hpp"
@@ -162,7 +163,10 @@ class zeno_map {
   // The underflow level is computed once: it costs an ldexp that GCC cannot fold (it sets
   // errno in double), 4 % of a plain iteration's instructions if done per step.
   zeno_map(impact_map<Real> map, zeno_policy policy)
-      : map_(std::move(map)), policy_(policy), underflow_(underflow_level<Real>()) {}
+      : map_(std::move(map)),
+        policy_(policy),
+        underflow_(underflow_level<Real>()),
+        tail_refused_(tail_refusal_level(map_.params())) {}
 
   const impact_map<Real>& map() const { return map_; }
   zeno_policy policy() const { return policy_; }
@@ -171,7 +175,7 @@ class zeno_map {
 
   step_result<Real> operator()(const impact_state<Real>& x) const {
     const Real zero(0);
-    if (policy_ != zeno_policy::underflow) {
+    if (policy_ != zeno_policy::underflow && !refuses_tail(x.w)) {
       const Real tail = chattering_tail(map_.params(), x);
       if (tail > zero) return accumulate(x.tau + tail, tail, impacts_to_underflow(x.w, map_.params().r()));
     }
@@ -187,6 +191,23 @@ class zeno_map {
   }
 
  private:
+  // The velocity from which on chattering_tail refuses at its first test, q_low^2 >= eps, with a
+  // factor 2 to spare for the rounding of both: the step then need not ask (a product and a
+  // division an impact). Hardware types only; the others always ask.
+  static Real tail_refusal_level(const parameters<Real>& p) {
+    if constexpr (std::is_floating_point_v<Real>) {
+      using std::sqrt;
+      const Real one_plus_kappa = 1 + p.kappa();
+      return 2 * sqrt(epsilon<Real>()) * one_plus_kappa * one_plus_kappa / (two_pi<Real>() * p.kappa());
+    } else {
+      return Real(0);  // unused
+    }
+  }
+  bool refuses_tail(const Real& w) const {
+    if constexpr (std::is_floating_point_v<Real>) return w >= tail_refused_;
+    return false;
+  }
+
   step_result<Real> accumulate(const Real& tau_inf, const Real& duration, std::int64_t tail) const {
     const event what = policy_ == zeno_policy::stall ? event::stuck : event::accumulation;
     return {{tau_inf, Real(0)}, what, duration, 0, tail};
@@ -195,6 +216,7 @@ class zeno_map {
   impact_map<Real> map_;
   zeno_policy policy_;
   Real underflow_;
+  Real tail_refused_;  // see tail_refusal_level
 };
 
 }  // namespace chatter

@@ -13,6 +13,7 @@
 //
 // The kernel is branch-free apart from the rare huge or non-finite argument, so a loop over
 // many arguments vectorises.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -63,18 +64,21 @@ inline void sin_cos_pi(const double& x, double& s, double& c) {
     }
     y = std::fmod(y, 2.0);  // exact; sin(pi x) and cos(pi x) have period 2
   }
-  const double half_turns = (y + round_to_half) - round_to_half;  // n / 2, n = round(2y)
-  const double r = y - half_turns;                                // exact, |r| <= 1/4
+  const double shifted = y + round_to_half;           // spaced 1/2 apart: its low bits count the halves
+  const double half_turns = shifted - round_to_half;  // n / 2, n = round(2y)
+  const double r = y - half_turns;                    // exact, |r| <= 1/4
   double sr;
   double cr;
   detail::sin_cos_pi_kernel(r, sr, cr);
-  // pi x = pi r + n pi/2: rotate by the quadrant n mod 4.
-  const auto quadrant = static_cast<std::int64_t>(2 * half_turns) & 3;
+  // pi x = pi r + n pi/2: rotate by the quadrant n mod 4, the two low bits of the shifted sum (its
+  // significand counts halves from 2^51, a multiple of 4). The signs are flips of the sign bit,
+  // which is what a product with -1 does to a finite double, zeros included.
+  const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted);
   const bool swap = (quadrant & 1) != 0;
-  const double sin_sign = (quadrant & 2) != 0 ? -1.0 : 1.0;
-  const double cos_sign = ((quadrant + 1) & 2) != 0 ? -1.0 : 1.0;
-  s = sin_sign * (swap ? cr : sr);
-  c = cos_sign * (swap ? sr : cr);
+  const std::uint64_t sin_flip = (quadrant & 2) << 62;
+  const std::uint64_t cos_flip = ((quadrant + 1) & 2) << 62;
+  s = std::bit_cast<double>(std::bit_cast<std::uint64_t>(swap ? cr : sr) ^ sin_flip);
+  c = std::bit_cast<double>(std::bit_cast<std::uint64_t>(swap ? sr : cr) ^ cos_flip);
 }
 
 // The same for |x| <= 1/4, which needs no reduction: a rotation by a small angle.

@@ -1,6 +1,7 @@
 #include "chatter/accumulation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -230,6 +231,37 @@ TEST(Accumulation, ChatteringThatWouldReachTheDetachmentDoesNotStick) {
     x = s.state;
   }
   EXPECT_GT(x.tau, d);
+}
+
+TEST(Accumulation, TheStepAsksForTheTailWhereverTheTailTestCouldTakeIt) {
+  // zeno_map skips chattering_tail for velocities that its first, cheap test refuses. Around that
+  // test's threshold w* = sqrt(eps) (1 + kappa)^2 / (2 pi kappa), at tau = 1/4 where c = 1 + kappa
+  // and the later tests pass with it, the step must still take every tail the test takes: the
+  // event and the state are chattering_tail's decision, w by w.
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (double kappa : {0.3, 1.1, 1.8, 7.0}) {
+    const parameters<double> p(kappa, 0.8);
+    const zeno_map<double> z{impact_map<double>{p}, zeno_policy::resolve};
+    const double threshold = std::sqrt(eps) * (1 + kappa) * (1 + kappa) / (two_pi<double>() * kappa);
+    int taken = 0;
+    int refused = 0;
+    for (double w = threshold / 4; w < 4 * threshold; w = std::nextafter(w * 1.0001, 1.0)) {
+      const impact_state<double> x{0.25, w};
+      const double tail = chattering_tail(p, x);
+      const step_result<double> s = z(x);
+      if (tail > 0) {
+        ++taken;
+        EXPECT_EQ(s.what, event::accumulation) << kappa << " " << w;
+        EXPECT_EQ(s.state.tau, x.tau + tail) << kappa << " " << w;
+      } else {
+        ++refused;
+        EXPECT_EQ(s.state.tau, z.map().forward(x).state.tau) << kappa << " " << w;
+      }
+    }
+    // The grid straddles the threshold: both answers occur.
+    EXPECT_GT(taken, 1000) << kappa;
+    EXPECT_GT(refused, 1000) << kappa;
+  }
 }
 
 }  // namespace
