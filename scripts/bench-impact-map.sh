@@ -34,10 +34,11 @@ echo "## Instructions per impact of P, chatter orbit (zeno resolve), on each bui
 impacts=100000
 for isa in default baseline; do
   for kappa in 1.1 1.8; do
-    setting=()
-    [ "$isa" = default ] || setting=(env CHATTER_SCALAR_ISA="$isa")
-    one=$(instructions "${setting[@]}" "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n 1 --summary)
-    many=$(instructions "${setting[@]}" "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n "$impacts" --summary)
+    # In valgrind's environment, not through env(1): valgrind would count env and stop at its exec.
+    setting=""  # empty: the processor's default
+    [ "$isa" = default ] || setting=$isa
+    one=$(CHATTER_SCALAR_ISA=$setting instructions "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n 1 --summary)
+    many=$(CHATTER_SCALAR_ISA=$setting instructions "$chatter" orbit --kappa "$kappa" --r 0.8 --tau 0 --w 1 -n "$impacts" --summary)
     echo "$isa build, kappa = $kappa: $(((many - one) / (impacts - 1)))"
   done
 done

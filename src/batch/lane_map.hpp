@@ -397,9 +397,14 @@ inline lane_double hermite_guess(const lane_double& a, const lane_double& gap_a,
   const lane_double c4 = -15 * r0 + 7 * r1 - r2;
   const lane_double c5 = 6 * r0 - 3 * r1 + r2 / 2;
   const lane_double tangent = 1.0 - gap_b / m1;
-  const lane_double p = gap_a + tangent * (m0 + tangent * (c2 + tangent * (c3 + tangent * (c4 + tangent * c5))));
-  const lane_double dp = m0 + tangent * (2 * c2 + tangent * (3 * c3 + tangent * (4 * c4 + tangent * 5 * c5)));
-  lane_double t = select(dp < 0.0, tangent - p / dp, tangent);
+  lane_double t = tangent;
+  lane_mask going = splat_mask(true);
+  for (int step = 0; step < 3; ++step) {
+    const lane_double p = gap_a + t * (m0 + t * (c2 + t * (c3 + t * (c4 + t * c5))));
+    const lane_double dp = m0 + t * (2 * c2 + t * (3 * c3 + t * (4 * c4 + t * 5 * c5)));
+    going &= dp < 0.0;
+    t = select(going, t - p / dp, t);
+  }
   t = select((t > 0.0) & (t < 1.0), t, tangent);
   return a + t * h;
 }

@@ -199,13 +199,11 @@ std::optional<landing<Real>> short_landing(const flight<Real>& f, const Real& lo
 
 // A starting point for the root in (a, b) from what the ends already tell: the values, slopes and
 // second derivatives of xi there (the second derivatives vanish at a piece's ends, the zeros of
-// c), through their quintic Hermite interpolant, by one Newton step on it from the tangent root at
-// b. On the long flights of kappa = 1.1 the tangent root alone is within 2.3e-3 of the piece
-// from the root, and the step brings it to 2.2e-3, the interpolant's own accuracy; on the flights
-// of kappa = 1.8 the step halves the median error (to 3.6e-3; 90 % within 4e-2). Either way
-// Halley's steps from it meet the root after two evaluations, as from the interpolant's root
-// (more steps cost 20 instructions an impact and spare no evaluation; none costs 0.05 evaluations
-// an impact at kappa = 1.8). The solver's bracket keeps it safe.
+// c), through their quintic Hermite interpolant, solved by Newton's method from the tangent root
+// at b. On a concave piece that converges from the right; three steps reach the interpolant's own
+// accuracy, about 2e-3 of a period on the long flights of kappa = 1.1 (the cubic through values
+// and slopes alone: 1.5e-2), from where Halley's step lands within 1e-7 and the next one meets the
+// root. The solver's bracket keeps it safe.
 template <real_number Real>
 Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, const Real& curvature_a, const Real& b,
                    const Real& gap_b, const Real& velocity_b, const Real& curvature_b) {
@@ -225,9 +223,13 @@ Real hermite_guess(const Real& a, const Real& gap_a, const Real& velocity_a, con
   const Real c4 = point(-15 * r0 + 7 * r1 - r2);
   const Real c5 = point(6 * r0 - 3 * r1 + r2 / 2);
   const Real tangent = point(Real(1) - gap_b / m1);
-  const Real p = point(gap_a + tangent * (m0 + tangent * (c2 + tangent * (c3 + tangent * (c4 + tangent * c5)))));
-  const Real dp = point(m0 + tangent * (2 * c2 + tangent * (3 * c3 + tangent * (4 * c4 + tangent * 5 * c5))));
-  Real t = dp < Real(0) ? Real(tangent - p / dp) : tangent;
+  Real t = tangent;
+  for (int step = 0; step < 3; ++step) {
+    const Real p = point(gap_a + t * (m0 + t * (c2 + t * (c3 + t * (c4 + t * c5)))));
+    const Real dp = point(m0 + t * (2 * c2 + t * (3 * c3 + t * (4 * c4 + t * 5 * c5))));
+    if (!(dp < Real(0))) break;
+    t = point(t - p / dp);
+  }
   if (!comparable_estimate(t) || !(t > Real(0) && t < Real(1))) t = tangent;
   return point(a) + t * h;
 }
