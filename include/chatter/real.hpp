@@ -4,6 +4,7 @@
 // Boost.Multiprecision types (float128, mpfr) find their own overloads.
 #include <cmath>
 #include <concepts>
+#include <cstdint>
 #include <limits>
 
 #include <boost/math/constants/constants.hpp>
@@ -133,13 +134,15 @@ Real floor_of(const Real& x) {
   return floor(x);
 }
 
-// |x| rounded to a whole number by adding and subtracting 2^52 (exact below it under the default
-// rounding to nearest, as in sin_cos_pi), its sign put back (-0 stays -0), and one less where
-// that rounded up.
+// A positive phase below 2^52, the usual one, is truncated by a conversion to a whole number and
+// back (exact there; truncation is the floor for x > 0). Otherwise |x| is rounded to a whole
+// number by adding and subtracting 2^52 (exact below it under the default rounding to nearest,
+// as in sin_cos_pi), its sign put back (-0 stays -0), and one less where that rounded up.
 inline double floor_of(const double& x) {
 #if defined(__SSE4_1__)
   return std::floor(x);
 #else
+  if (x > 0 && x < 0x1p52) return static_cast<double>(static_cast<std::int64_t>(x));
   if (!(std::abs(x) < 0x1p52)) return x;  // whole already, or not finite
   const double nearest = std::copysign((std::abs(x) + 0x1p52) - 0x1p52, x);
   return nearest > x ? nearest - 1 : nearest;

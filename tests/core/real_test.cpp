@@ -1,6 +1,7 @@
 // floor_of against std::floor, bit for bit (the sign of a zero included): the double version
-// rounds by adding 2^52, so the edges are the ties, the values just below and above a whole
-// number, zeros, subnormals and the magnitudes at and past 2^52.
+// truncates positive values below 2^52 through a 64-bit integer and rounds the others by adding
+// 2^52, so the edges are the ties, the values just below and above a whole number, zeros,
+// subnormals, the widths of 32-bit integers and the magnitudes at and past 2^52.
 #include "chatter/real.hpp"
 
 #include <bit>
@@ -32,6 +33,8 @@ TEST(FloorOf, EdgesAreStdFloorBitForBit) {
                             1.5,
                             2.5,
                             3.5,
+                            0x1p31 + 0.5,
+                            0x1p32 - 0.5,
                             0x1p52 - 0.5,
                             0x1p52 - 1.5,
                             0x1p52,
