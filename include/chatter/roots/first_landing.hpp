@@ -72,7 +72,8 @@ newton_sample<Real> landing_sample(const flight<Real>& f, const flight_point<Rea
 
 // Floating point: the evaluations of a landing search. Each is carried from the last full one
 // where that lies within a Taylor step (flight::near), so the last steps of a converging search
-// need no sincos; `full` counts the others.
+// need no sincos; `full` counts the others. The first one is full: asking near_enough of the
+// empty full_one would only say no.
 template <real_number Real>
 struct landing_evaluations {
   const flight<Real>& f;
@@ -82,7 +83,7 @@ struct landing_evaluations {
   int full = 0;
 
   newton_sample<Real> operator()(const Real& x) {
-    if (f.near_enough(full_one, Real(x - full_one.s))) {
+    if (full > 0 && f.near_enough(full_one, Real(x - full_one.s))) {
       last = f.near(full_one, Real(x - full_one.s));
     } else {
       last = full_one = f.at(x);
