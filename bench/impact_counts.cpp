@@ -7,14 +7,14 @@
 //
 // The floating-point types: N states, every 50th of the double orbit from (0, 1) at r = 0.8
 // under zeno underflow, converted to TYPE (exactly: they are doubles), and P (under underflow)
-// or P^-1 applied once to each. The states do not depend on TYPE, as a type's own chaotic orbit
-// would (its last bits move it into other chattering episodes); they are the double solver's, so a
-// change of its last bits changes them too. The balls: the first N impacts of the detachment
-// trajectory at kappa = 1.8, as bench_ball_map, P or then P^-1 on each state reached. TYPE: double (the scalar
-// map's build this processor runs by default), double-baseline (its baseline build), long-double,
-// quad, mpfr50, ball100, ball1000, or lanes-v3 and lanes-v4: the double states as orbits of one
-// step on the SIMD lanes of x86-64-v3 or v4 (batch/lane_orbits.hpp; valgrind runs only the
-// first). Instructions per impact: the count / N.
+// or P^-1 applied once to each. The states are the same for every TYPE, which a type's own chaotic
+// orbit would not be (its last bits move it into other chattering episodes); they are the double
+// solver's, so a change of its last bits changes them too. The balls: the first N impacts of the
+// detachment trajectory at kappa = 1.8, as bench_ball_map, P or then P^-1 on each state reached.
+// TYPE: double (the scalar map's build this processor runs by default), double-baseline (its
+// baseline build), long-double, quad, mpfr50, ball100, ball1000, or lanes-v3 and lanes-v4: the
+// double states as orbits of one step on the SIMD lanes of x86-64-v3 or v4
+// (batch/lane_orbits.hpp; valgrind runs only the first). Instructions per impact: the count / N.
 #include <csignal>
 #include <cstdint>
 #include <cstdio>

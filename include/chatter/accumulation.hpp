@@ -125,6 +125,13 @@ Real second_order_tail(const parameters<Real>& p, const impact_state<Real>& x) {
   return x.w / (c * (one - r)) - beta * (x.w * x.w / c) * (2 * r / ((one - r) * (one - r * r)) + one / (one - r * r));
 }
 
+// A lower bound of q = 2 pi kappa w / c^2 from c <= 1 + kappa, for any tau: chattering_tail's
+// first test, and zeno_map's level past which that test refuses.
+template <real_number Real>
+Real chattering_rate_bound(const parameters<Real>& p, const Real& w) {
+  return two_pi<Real>() * p.kappa() * w / ((1 + p.kappa()) * (1 + p.kappa()));
+}
+
 // The time from (tau, w) to the accumulation point, if the chattering is deep enough
 // for the asymptotic tail to hold to the type's precision; 0 otherwise.
 template <real_number Real>
@@ -133,9 +140,9 @@ Real chattering_tail(const parameters<Real>& p, const impact_state<Real>& x) {
   if constexpr (is_enclosure_v<Real>) return proven_chattering_tail(p, x);
   const Real zero(0);
   if (!(x.w > zero)) return zero;
-  // c <= 1 + kappa, so q >= 2 pi kappa w / (1 + kappa)^2: most impacts are refused
-  // here, before the sine and cosine this runs on every step of resolve and stall.
-  const Real q_low = two_pi<Real>() * p.kappa() * x.w / ((1 + p.kappa()) * (1 + p.kappa()));
+  // Most impacts are refused here, before the sine and cosine this runs on every step of
+  // resolve and stall.
+  const Real q_low = chattering_rate_bound(p, x.w);
   if (!(q_low * q_low < epsilon<Real>())) return zero;
   const Real theta = two_pi<Real>() * reduce_phase(x.tau);
   const Real c = Real(1) + p.kappa() * sin(theta);
@@ -191,14 +198,13 @@ class zeno_map {
   }
 
  private:
-  // The velocity from which on chattering_tail refuses at its first test, q_low^2 >= eps, with a
-  // factor 2 to spare for the rounding of both: the step then need not ask (a product and a
-  // division an impact). Hardware types only; the others always ask.
+  // The velocity from which on chattering_tail refuses at its first test, q_low^2 >= eps (q_low
+  // is linear in w), with a factor 2 to spare for the rounding of both: the step then need not
+  // ask (a product and a division an impact). Hardware types only; the others always ask.
   static Real tail_refusal_level(const parameters<Real>& p) {
     if constexpr (std::is_floating_point_v<Real>) {
       using std::sqrt;
-      const Real one_plus_kappa = 1 + p.kappa();
-      return 2 * sqrt(epsilon<Real>()) * one_plus_kappa * one_plus_kappa / (two_pi<Real>() * p.kappa());
+      return 2 * sqrt(epsilon<Real>()) / chattering_rate_bound(p, Real(1));
     } else {
       return Real(0);  // unused
     }
